@@ -1,0 +1,3 @@
+from footcheck.cli import main
+
+main()

@@ -1,0 +1,103 @@
+"""Choice of the pedestrian step frequency for a bridge of fundamental frequency f1.
+
+Rules (selected by name in the spec, ``analysis.step_frequency``):
+
+``resonant``
+    The paper's Section 2.4 wording: choose ``f_s`` so that harmonic ``i`` coincides
+    with f1, ``f_s = f1 / i``, for the harmonic whose range ``i * [f_lo, f_hi]``
+    contains f1 (the lowest such ``i`` when ranges overlap, i.e. the largest DLF).
+    When no range contains f1 the ``fallback`` applies: ``nearest`` takes the in-range
+    ``f_s`` whose harmonic comes closest to f1 (ties: the larger DLF).
+``worst``
+    The ``f_s`` in the walking range that maximises the computed response; found by
+    :func:`maximise_over_range` (needs a response function, so it is carried out by
+    the solvers).
+``fixed``
+    A user-given ``f_s``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+from footcheck.loads.walking import Harmonic, WalkingLoad
+
+STEP_FREQUENCY_RULES = ("resonant", "worst", "fixed")
+
+
+@dataclass(frozen=True)
+class ResonantChoice:
+    step_frequency: float  # Hz
+    harmonic: Harmonic
+    in_range: bool  # False when the fallback was used
+
+
+def resonant_step_frequency(f1: float, load: WalkingLoad) -> ResonantChoice:
+    """Step frequency that puts one harmonic on (or nearest to) f1.
+
+    Parameters
+    ----------
+    f1 : float
+        Bridge fundamental frequency (Hz).
+    load : WalkingLoad
+        Load model giving harmonics and the step-frequency range.
+    """
+    lo, hi = load.step_range
+    inside = [h for h in load.harmonics if h.order * lo <= f1 <= h.order * hi]
+    if inside:
+        h = min(inside, key=lambda h: (-h.dlf, h.order))
+        return ResonantChoice(f1 / h.order, h, True)
+
+    def miss(h: Harmonic) -> tuple[float, float]:
+        fs = min(max(f1 / h.order, lo), hi)
+        return abs(h.order * fs - f1), -h.dlf
+
+    h = min(load.harmonics, key=miss)
+    return ResonantChoice(min(max(f1 / h.order, lo), hi), h, False)
+
+
+def candidate_step_frequencies(f1: float, load: WalkingLoad, n_grid: int = 61) -> np.ndarray:
+    """A coarse grid over the walking range, plus its ends and every exact resonance f1/i."""
+    lo, hi = load.step_range
+    res = [f1 / h.order for h in load.harmonics if lo <= f1 / h.order <= hi]
+    return np.unique(np.concatenate([np.linspace(lo, hi, n_grid), res]))
+
+
+def maximise_over_range(
+    response: Callable[[float], float],
+    f1: float,
+    load: WalkingLoad,
+    *,
+    n_grid: int = 61,
+    n_refine: int = 3,
+    xtol: float = 1e-4,
+) -> tuple[float, float]:
+    """Worst-case step frequency: coarse grid, then bounded refinement of the best peaks.
+
+    The grid holds every exact resonance ``f1/i`` and both ends of the range, so every
+    resonance peak and every near-resonance at a range end is sampled at its crest;
+    the ``n_refine`` best candidates are then refined by a bounded scalar search
+    (to ``xtol`` Hz) within one grid step on either side.
+
+    Returns
+    -------
+    (step_frequency, response) : tuple of float
+    """
+    lo, hi = load.step_range
+    grid = candidate_step_frequencies(f1, load, n_grid)
+    values = np.array([response(float(f)) for f in grid])
+    best_f, best_v = float(grid[int(np.argmax(values))]), float(values.max())
+    step = (hi - lo) / (n_grid - 1)
+    for k in np.argsort(values)[::-1][:n_refine]:
+        a, b = max(lo, grid[k] - step), min(hi, grid[k] + step)
+        if b - a <= xtol:
+            continue
+        r = minimize_scalar(lambda f: -response(f), bounds=(a, b), method="bounded",
+                            options={"xatol": xtol})
+        if -r.fun > best_v:
+            best_f, best_v = float(r.x), float(-r.fun)
+    return best_f, best_v
