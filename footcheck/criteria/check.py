@@ -1,0 +1,48 @@
+"""The comfort check: a response compared with a limit (a frozen result object)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from footcheck.criteria.limits import Criterion
+
+PASS, FAIL, NOT_REQUIRED = "pass", "fail", "not-required"
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """Response vs limit.
+
+    ``status`` is ``pass`` / ``fail`` when the criterion applies at f1, and
+    ``not-required`` when the document's screening rule exempts the bridge (value,
+    limit and utilisation are still given, for information).
+    """
+
+    criterion: str
+    source: str
+    value: float  # m/s^2
+    limit: float  # m/s^2
+    utilisation: float
+    status: str
+    applies: bool
+    screening: str
+    governing: str  # "method/load_case" whose value is checked
+
+    @property
+    def failed(self) -> bool:
+        return self.status == FAIL
+
+
+def utilisation(value: float, limit: float) -> float:
+    """Unity check ``value / limit`` (-)."""
+    return value / limit
+
+
+def check(criterion: Criterion, value: float, f1: float, governing: str = "") -> CheckResult:
+    """Check a peak acceleration ``value`` (m/s^2) of a bridge with fundamental frequency ``f1``."""
+    lim = float(criterion.limit(f1))
+    u = utilisation(value, lim)
+    applies = criterion.applies(f1)
+    status = (PASS if u <= 1.0 else FAIL) if applies else NOT_REQUIRED
+    return CheckResult(criterion.id, criterion.source, value, lim, u, status, applies,
+                       criterion.screening_text, governing)

@@ -1,0 +1,1 @@
+"""Solvers: one small interface (:class:`~footcheck.solvers.base.Solver`), one registry."""

@@ -1,0 +1,256 @@
+"""Pydantic models of the YAML input (one file = one bridge and what to check).
+
+Every quantity accepts a plain number in SI units or a string with units
+(``205 GPa``, ``1.103 t/m``, ``0.7 kN``, ``1 %``); see :mod:`footcheck.units`.
+Models are frozen and strict about keys (``extra="forbid"``).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Discriminator,
+    Field,
+    Tag,
+    model_validator,
+)
+
+from footcheck import units as u
+
+
+def _quantity(dim: u.Dimension):
+    def convert(v: object) -> float:
+        return u.to_si(v, dim)
+
+    return BeforeValidator(convert)
+
+
+def _positive(v: float) -> float:
+    if not math.isfinite(v):
+        raise ValueError("must be finite")
+    if v <= 0:
+        raise ValueError(f"must be positive, got {v:g}")
+    return v
+
+
+def _finite(v: float) -> float:
+    if not math.isfinite(v):
+        raise ValueError("must be finite")
+    return v
+
+
+def _nonneg(v: float) -> float:
+    _finite(v)
+    if v < 0:
+        raise ValueError(f"must not be negative, got {v:g}")
+    return v
+
+
+def _damping(v: float) -> float:
+    _finite(v)
+    if not 0.0 < v < 1.0:
+        raise ValueError(f"damping ratio must lie in (0, 1), got {v:g} (write 1 % or 0.01)")
+    return v
+
+
+Pos = AfterValidator(_positive)
+Length = Annotated[float, _quantity(u.LENGTH), Pos]
+SecondMoment = Annotated[float, _quantity(u.SECOND_MOMENT), Pos]
+Modulus = Annotated[float, _quantity(u.MODULUS), Pos]
+FlexuralStiffness = Annotated[float, _quantity(u.FLEXURAL_STIFFNESS), Pos]
+MassPerLength = Annotated[float, _quantity(u.MASS_PER_LENGTH), Pos]
+Force = Annotated[float, _quantity(u.FORCE), Pos]
+Frequency = Annotated[float, _quantity(u.FREQUENCY), Pos]
+Duration = Annotated[float, _quantity(u.TIME), Pos]
+Speed = Annotated[float, _quantity(u.SPEED), Pos]
+Acceleration = Annotated[float, _quantity(u.ACCELERATION), Pos]
+DampingRatio = Annotated[float, _quantity(u.RATIO), AfterValidator(_damping)]
+Dlf = Annotated[float, _quantity(u.RATIO), AfterValidator(_nonneg)]
+Angle = Annotated[float, _quantity(u.ANGLE), AfterValidator(_finite)]
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+class BridgeSpec(Strict):
+    """The structure: a simply supported single span (more layouts come with the MDF model)."""
+
+    span: Length = Field(description="span length L")
+    E: Modulus | None = Field(None, description="Young's modulus (with I)")
+    I: SecondMoment | None = Field(None, description="second moment of area (with E)")  # noqa: E741
+    EI: FlexuralStiffness | None = Field(None, description="flexural stiffness, instead of E and I")
+    mass: MassPerLength = Field(description="mass per unit length m")
+    damping: DampingRatio = Field(description="damping ratio, e.g. 1 %")
+
+    @model_validator(mode="after")
+    def _stiffness_given_once(self) -> BridgeSpec:
+        has_ei = self.EI is not None
+        has_parts = self.E is not None or self.I is not None
+        if has_ei and has_parts:
+            raise ValueError("give either EI or both E and I, not both")
+        if not has_ei and (self.E is None or self.I is None):
+            raise ValueError("flexural stiffness missing: give E and I, or EI")
+        return self
+
+    @property
+    def flexural_stiffness(self) -> float:
+        return self.EI if self.EI is not None else self.E * self.I  # type: ignore[operator]
+
+
+class HarmonicSpec(Strict):
+    order: int | None = Field(None, ge=1, le=10, description="harmonic number i (default: position)")
+    dlf: Dlf
+    phase: Angle = 0.0
+
+
+class SpeedPoint(Strict):
+    step_frequency: Frequency
+    speed: Speed
+
+
+def _default_harmonics() -> list[HarmonicSpec]:
+    h = math.pi / 2
+    return [HarmonicSpec(dlf=0.5, phase=0.0), HarmonicSpec(dlf=0.2, phase=h),
+            HarmonicSpec(dlf=0.1, phase=h), HarmonicSpec(dlf=0.05, phase=h)]
+
+
+def _default_speeds() -> list[SpeedPoint]:
+    return [SpeedPoint(step_frequency=1.7, speed=1.1), SpeedPoint(step_frequency=2.0, speed=1.5),
+            SpeedPoint(step_frequency=2.3, speed=2.2)]
+
+
+class PedestrianSpec(Strict):
+    """One walking pedestrian. Defaults: paper Section 2.1 (P = 0.70 kN), Tables 2 and 3."""
+
+    weight: Force = 700.0
+    harmonics: list[HarmonicSpec] = Field(default_factory=_default_harmonics, min_length=1)
+    step_frequency_range: tuple[Frequency, Frequency] = (1.6, 2.2)
+    speed_table: list[SpeedPoint] = Field(default_factory=_default_speeds, min_length=1)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> PedestrianSpec:
+        lo, hi = self.step_frequency_range
+        if lo >= hi:
+            raise ValueError(f"step_frequency_range must be increasing, got [{lo:g}, {hi:g}] Hz")
+        fs = [p.step_frequency for p in self.speed_table]
+        if any(b <= a for a, b in zip(fs, fs[1:], strict=False)):
+            raise ValueError("speed_table step frequencies must be strictly increasing")
+        orders = [h.order or k + 1 for k, h in enumerate(self.harmonics)]
+        if len(set(orders)) != len(orders):
+            raise ValueError(f"harmonic orders repeat: {orders}")
+        return self
+
+
+def _positive_if_number(v: str | float) -> str | float:
+    return v if isinstance(v, str) else _positive(v)
+
+
+Pos_or_rule = AfterValidator(_positive_if_number)
+
+
+class AnalysisSpec(Strict):
+    """Modelling choices. ``preset: paper`` fills every unset choice with the paper's.
+
+    See docs/modelling-choices.md for what each choice does and which reproduces the
+    paper's tables.
+    """
+
+    preset: Literal["paper"] = "paper"
+    step_frequency: Annotated[
+        str | float, _choice_or_quantity(("resonant", "worst"), u.FREQUENCY, "1.9 Hz"), Pos_or_rule
+    ] | None = None
+    resonance_fallback: Literal["nearest"] | None = None
+    stationary_duration: Annotated[
+        str | float, _choice_or_quantity(("auto",), u.TIME, "40 s"), Pos_or_rule
+    ] | None = None
+    speed_outside_table: Literal["extrapolate", "clamp"] | None = None
+    integrator: Literal["exact", "newmark"] | None = None
+    time_step: Annotated[
+        str | float, _choice_or_quantity(("auto",), u.TIME, "0.001 s"), Pos_or_rule
+    ] | None = None
+    keep_history: bool = True
+
+
+class UserCriterion(Strict):
+    name: str = Field(min_length=1)
+    limit: Acceleration
+    source: str = ""
+
+
+LoadCase = Literal["stationary", "moving"]
+
+
+def _known_method(name: str) -> str:
+    from footcheck.solvers.registry import SOLVERS
+
+    if name not in SOLVERS:
+        raise ValueError(f"unknown method {name!r}; valid methods: {', '.join(SOLVERS)}")
+    return name
+
+
+def _unique(names: list) -> list:
+    if len(set(names)) != len(names):
+        raise ValueError(f"an entry is listed twice: {names}")
+    return names
+
+
+def _choice_or_quantity(choices: tuple[str, ...], dim: u.Dimension, example: str):
+    def convert(v: object) -> object:
+        if isinstance(v, str) and v.strip() in choices:
+            return v.strip()
+        try:
+            return u.to_si(v, dim)
+        except u.UnitError:
+            opts = ", ".join(repr(c) for c in choices)
+            raise ValueError(f"expected {opts} or a {dim.name} such as {example!r}, got {v!r}")
+
+    return BeforeValidator(convert)
+
+
+def _known_criterion(v: object) -> object:
+    from footcheck.criteria.limits import CRITERIA
+
+    if isinstance(v, str) and v not in CRITERIA:
+        import difflib
+
+        near = difflib.get_close_matches(v, list(CRITERIA), n=1)
+        hint = f"did you mean {near[0]!r}? " if near else ""
+        raise ValueError(f"unknown criterion {v!r}; {hint}valid: {', '.join(CRITERIA)}")
+    return v
+
+
+def _criterion_kind(v: object) -> str:
+    return "named" if isinstance(v, str) else "user"
+
+
+CriterionRef = Annotated[
+    Annotated[str, AfterValidator(_known_criterion), Tag("named")]
+    | Annotated[UserCriterion, Tag("user")],
+    Discriminator(_criterion_kind),
+]
+
+
+def _default_methods() -> list[str]:
+    return ["gsdf", "allen-murray"]
+
+
+class Spec(Strict):
+    """One footbridge and what to check."""
+
+    name: str = Field(min_length=1)
+    bridge: BridgeSpec
+    pedestrian: PedestrianSpec = Field(default_factory=PedestrianSpec)
+    load_cases: list[LoadCase] = Field(default_factory=lambda: ["stationary", "moving"],
+                                       min_length=1)
+    methods: Annotated[list[Annotated[str, AfterValidator(_known_method)]],
+                       AfterValidator(_unique)] = Field(
+        default_factory=_default_methods, min_length=1)
+    analysis: AnalysisSpec = Field(default_factory=AnalysisSpec)
+    criteria: list[CriterionRef] = Field(default_factory=lambda: ["en1990"])
