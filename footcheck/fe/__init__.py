@@ -1,0 +1,1 @@
+"""Beam finite-element core of the MDF method (vertical bending, SI units)."""

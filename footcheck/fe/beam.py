@@ -1,0 +1,562 @@
+"""Straight multi-span Euler-Bernoulli beam: model, Hermite element, mesh, assembly, supports.
+
+The bridge is a straight beam on ``0 <= x <= L_tot`` made of spans in a row, vertical
+bending only (2-D). Each node carries the deflection ``w`` (m, positive up or down, the
+sign is immaterial) and the rotation ``theta = dw/dx`` (rad). The element is the
+two-node cubic Hermite beam element::
+
+    K_e = EI / L^3 [[ 12,   6L,  -12,   6L ],
+                    [ 6L,  4L^2, -6L,  2L^2],
+                    [-12,  -6L,   12,  -6L ],
+                    [ 6L,  2L^2, -6L,  4L^2]]
+
+    M_e = m L / 420 [[156,  22L,   54,  -13L ],
+                     [22L,  4L^2,  13L, -3L^2],
+                     [54,   13L,  156,  -22L ],
+                     [-13L, -3L^2, -22L, 4L^2]]
+
+(Przemieniecki, *Theory of Matrix Structural Analysis*, 1968, Sections 5.6 and 11.4;
+Cook, Malkus, Plesha & Witt, *Concepts and Applications of Finite Element Analysis*,
+4th ed., 2002, Sections 2.x and 11.3). The lumped alternative is the HRZ diagonal
+lumping of ``M_e`` (Hinton, Rock & Zienkiewicz 1976), ``m L diag(1/2, L^2/78, 1/2, L^2/78)``.
+
+Supports restrain DOFs, which are then removed from the system (``pinned`` and
+``roller`` restrain ``w``; ``fixed`` restrains ``w`` and ``theta``; ``free`` restrains
+nothing). Valid for slender beams (span/depth above about 10, shear deformation and
+rotary inertia neglected), linear elastic, small deflections. This is *not* a general
+FE package: no axial, torsional, lateral or shear deformation, no internal hinges.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+#: Support types and the DOFs they restrain: (deflection w, rotation theta).
+SUPPORT_TYPES: dict[str, tuple[bool, bool]] = {
+    "pinned": (True, False),
+    "roller": (True, False),
+    "fixed": (True, True),
+    "free": (False, False),
+}
+
+MASS_MATRICES = ("consistent", "lumped")
+
+#: Default mesh density when neither a count nor a maximum element length is given.
+DEFAULT_ELEMENTS_PER_SPAN = 16
+
+_GEOM_TOL = 1e-9  # m; coordinates closer than this are the same mesh node
+
+
+# --------------------------------------------------------------------------- model
+
+
+@dataclass(frozen=True)
+class Span:
+    """One span between two supports.
+
+    Parameters
+    ----------
+    length : float
+        Span length (m).
+    flexural_stiffness : float
+        E*I of the span (N*m^2), used where no :class:`Segment` overrides it.
+    mass_per_length : float
+        Mass per unit length (kg/m), used where no :class:`Segment` overrides it.
+    """
+
+    length: float
+    flexural_stiffness: float
+    mass_per_length: float
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A stretch ``x_start <= x <= x_end`` (m, from the left end) with its own E*I and mass.
+
+    Overrides the span properties there; segments must not overlap each other.
+    """
+
+    x_start: float
+    x_end: float
+    flexural_stiffness: float  # N*m^2
+    mass_per_length: float  # kg/m
+
+
+@dataclass(frozen=True)
+class DistributedMass:
+    """Added non-structural mass (kg/m) over ``x_start <= x <= x_end`` (m)."""
+
+    x_start: float
+    x_end: float
+    mass_per_length: float
+
+
+@dataclass(frozen=True)
+class PointMass:
+    """Added point mass (kg) at ``x`` (m); it acts on the deflection DOF only."""
+
+    x: float
+    mass: float
+
+
+def _check_positive(name: str, value: float) -> None:
+    if not (math.isfinite(value) and value > 0.0):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+
+
+def _check_nonnegative(name: str, value: float) -> None:
+    if not (math.isfinite(value) and value >= 0.0):
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+
+
+@dataclass(frozen=True)
+class BeamModel:
+    """A straight beam of spans in a row with a support (or a free end) at every span end.
+
+    Parameters
+    ----------
+    spans : tuple of Span
+        Spans from left (``x = 0``) to right.
+    supports : tuple of str
+        ``len(spans) + 1`` support types, one of :data:`SUPPORT_TYPES`, at the span ends
+        from left to right. ``"free"`` (a cantilever tip, no support) is allowed at the
+        two bridge ends only.
+    segments : tuple of Segment
+        Optional finer E*I / mass stretches overriding the span values.
+    distributed_masses, point_masses : tuple
+        Added masses.
+
+    Raises
+    ------
+    ValueError
+        On non-positive lengths or properties, an unknown support type, a support list
+        of the wrong length, an interior free end, overlapping segments, masses outside
+        the beam, or a mechanism (fewer than two vertical restraints and no fixed support;
+        with no internal hinges these are exactly the unstable layouts).
+    """
+
+    spans: tuple[Span, ...]
+    supports: tuple[str, ...]
+    segments: tuple[Segment, ...] = ()
+    distributed_masses: tuple[DistributedMass, ...] = ()
+    point_masses: tuple[PointMass, ...] = ()
+
+    def __post_init__(self) -> None:
+        for name in ("spans", "supports", "segments", "distributed_masses", "point_masses"):
+            object.__setattr__(self, name, tuple(getattr(self, name)))
+        if not self.spans:
+            raise ValueError("a beam needs at least one span")
+        for i, s in enumerate(self.spans):
+            _check_positive(f"spans[{i}].length (m)", s.length)
+            _check_positive(f"spans[{i}].flexural_stiffness (N*m^2)", s.flexural_stiffness)
+            _check_positive(f"spans[{i}].mass_per_length (kg/m)", s.mass_per_length)
+        if len(self.supports) != len(self.spans) + 1:
+            raise ValueError(
+                f"{len(self.spans)} span(s) need {len(self.spans) + 1} supports (one at each "
+                f"span end), got {len(self.supports)}"
+            )
+        for i, s in enumerate(self.supports):
+            if s not in SUPPORT_TYPES:
+                raise ValueError(
+                    f"supports[{i}] = {s!r} is not a support type; valid: {sorted(SUPPORT_TYPES)}"
+                )
+            if s == "free" and 0 < i < len(self.spans):
+                raise ValueError(
+                    f"supports[{i}] is 'free' at an interior span end; a span lies between "
+                    "two supports, so join the two spans into one instead"
+                )
+        n_w = sum(SUPPORT_TYPES[s][0] for s in self.supports)
+        n_fixed = sum(s == "fixed" for s in self.supports)
+        if n_fixed == 0 and n_w < 2:
+            raise ValueError(
+                f"supports {list(self.supports)} form a mechanism: a beam without hinges "
+                "needs a 'fixed' support or at least two 'pinned'/'roller' supports"
+            )
+        total = self.total_length
+        seg = sorted(self.segments, key=lambda g: g.x_start)
+        for i, g in enumerate(seg):
+            if not (0.0 <= g.x_start < g.x_end <= total + _GEOM_TOL):
+                raise ValueError(
+                    f"segment [{g.x_start}, {g.x_end}] m must satisfy 0 <= x_start < x_end "
+                    f"<= total length {total} m"
+                )
+            _check_positive("segment flexural_stiffness (N*m^2)", g.flexural_stiffness)
+            _check_positive("segment mass_per_length (kg/m)", g.mass_per_length)
+            if i and g.x_start < seg[i - 1].x_end - _GEOM_TOL:
+                raise ValueError(
+                    f"segments [{seg[i - 1].x_start}, {seg[i - 1].x_end}] and "
+                    f"[{g.x_start}, {g.x_end}] m overlap"
+                )
+        for d in self.distributed_masses:
+            if not (0.0 <= d.x_start < d.x_end <= total + _GEOM_TOL):
+                raise ValueError(
+                    f"distributed mass [{d.x_start}, {d.x_end}] m must satisfy "
+                    f"0 <= x_start < x_end <= total length {total} m"
+                )
+            _check_nonnegative("distributed mass_per_length (kg/m)", d.mass_per_length)
+        for p in self.point_masses:
+            if not (0.0 <= p.x <= total + _GEOM_TOL):
+                raise ValueError(f"point mass at x = {p.x} m lies outside [0, {total}] m")
+            _check_nonnegative("point mass (kg)", p.mass)
+
+    @classmethod
+    def uniform(
+        cls,
+        spans: float | Sequence[float],
+        flexural_stiffness: float | Sequence[float],
+        mass_per_length: float | Sequence[float],
+        supports: str | Sequence[str] = "pinned",
+        **kwargs,
+    ) -> BeamModel:
+        """Beam with per-span constant properties; scalars apply to every span.
+
+        ``supports`` as one string puts that support type at every span end.
+        """
+        lengths = np.atleast_1d(np.asarray(spans, dtype=float))
+        n = lengths.size
+        ei = np.broadcast_to(np.asarray(flexural_stiffness, dtype=float), (n,))
+        m = np.broadcast_to(np.asarray(mass_per_length, dtype=float), (n,))
+        sup = (supports,) * (n + 1) if isinstance(supports, str) else tuple(supports)
+        return cls(
+            tuple(Span(float(a), float(b), float(c)) for a, b, c in zip(lengths, ei, m, strict=True)),
+            sup,
+            **kwargs,
+        )
+
+    @property
+    def span_ends(self) -> np.ndarray:
+        """Coordinates (m) of the span ends, ``len(spans) + 1`` values from 0."""
+        return np.concatenate([[0.0], np.cumsum([s.length for s in self.spans])])
+
+    @property
+    def total_length(self) -> float:
+        """Length of the bridge (m)."""
+        return float(sum(s.length for s in self.spans))
+
+    def properties_at(self, x: float) -> tuple[float, float]:
+        """Structural ``(E*I (N*m^2), mass per length (kg/m))`` at ``x`` (m), added masses excluded.
+
+        Intended for interior points of mesh elements (at a boundary the first matching
+        segment, else the span to the right, is taken).
+        """
+        for g in self.segments:
+            if g.x_start <= x <= g.x_end:
+                return g.flexural_stiffness, g.mass_per_length
+        ends = self.span_ends
+        i = int(np.clip(np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1, 0, len(self.spans) - 1))
+        s = self.spans[i]
+        return s.flexural_stiffness, s.mass_per_length
+
+    def added_mass_at(self, x: float) -> float:
+        """Sum of the distributed added masses (kg/m) covering ``x`` (m)."""
+        return float(
+            sum(d.mass_per_length for d in self.distributed_masses if d.x_start <= x <= d.x_end)
+        )
+
+    def breakpoints(self) -> np.ndarray:
+        """Coordinates (m) where properties may change: span ends, segment and mass limits."""
+        pts = [*self.span_ends]
+        for g in self.segments:
+            pts += [g.x_start, g.x_end]
+        for d in self.distributed_masses:
+            pts += [d.x_start, d.x_end]
+        pts += [p.x for p in self.point_masses]
+        return _unique_points(np.asarray(pts, dtype=float))
+
+
+def _unique_points(x: np.ndarray) -> np.ndarray:
+    """Sorted coordinates with points closer than the geometric tolerance merged."""
+    x = np.sort(np.asarray(x, dtype=float))
+    if x.size == 0:
+        return x
+    keep = np.concatenate([[True], np.diff(x) > _GEOM_TOL])
+    return x[keep]
+
+
+# ------------------------------------------------------------------ element formulas
+
+
+def element_stiffness(flexural_stiffness: float, length: float) -> np.ndarray:
+    """Euler-Bernoulli beam element stiffness (N/m, N, N*m), DOFs (w1, theta1, w2, theta2).
+
+    ``K_e = EI/L^3 [[12, 6L, -12, 6L], [6L, 4L^2, -6L, 2L^2], [-12, -6L, 12, -6L],
+    [6L, 2L^2, -6L, 4L^2]]``; Przemieniecki (1968), Eq. 5.116.
+    """
+    L = length
+    return (flexural_stiffness / L**3) * np.array(
+        [
+            [12.0, 6 * L, -12.0, 6 * L],
+            [6 * L, 4 * L**2, -6 * L, 2 * L**2],
+            [-12.0, -6 * L, 12.0, -6 * L],
+            [6 * L, 2 * L**2, -6 * L, 4 * L**2],
+        ]
+    )
+
+
+def element_consistent_mass(mass_per_length: float, length: float) -> np.ndarray:
+    """Consistent mass matrix of the Hermite beam element (kg, kg*m, kg*m^2).
+
+    ``M_e = mL/420 [[156, 22L, 54, -13L], [22L, 4L^2, 13L, -3L^2], [54, 13L, 156, -22L],
+    [-13L, -3L^2, -22L, 4L^2]]``; Przemieniecki (1968), Eq. 11.33.
+    """
+    L = length
+    return (mass_per_length * L / 420.0) * np.array(
+        [
+            [156.0, 22 * L, 54.0, -13 * L],
+            [22 * L, 4 * L**2, 13 * L, -3 * L**2],
+            [54.0, 13 * L, 156.0, -22 * L],
+            [-13 * L, -3 * L**2, -22 * L, 4 * L**2],
+        ]
+    )
+
+
+def element_lumped_mass(mass_per_length: float, length: float) -> np.ndarray:
+    """HRZ-lumped mass matrix of the beam element: ``m L diag(1/2, L^2/78, 1/2, L^2/78)``.
+
+    Diagonal of the consistent matrix scaled so the translational terms sum to ``m L``
+    (Hinton, Rock & Zienkiewicz, Earthq. Eng. Struct. Dyn. 4, 1976; Cook et al. 2002,
+    Section 11.3). Keeps ``M`` positive definite.
+    """
+    L = length
+    return mass_per_length * L * np.diag([0.5, L**2 / 78.0, 0.5, L**2 / 78.0])
+
+
+def hermite_shape_functions(xi: np.ndarray, length: np.ndarray | float) -> np.ndarray:
+    """Cubic Hermite shape functions ``N_1..N_4`` at ``xi = (x - x_1)/L`` in [0, 1].
+
+    ``N1 = 1 - 3xi^2 + 2xi^3, N2 = L (xi - 2xi^2 + xi^3), N3 = 3xi^2 - 2xi^3,
+    N4 = L (xi^3 - xi^2)``; ``w(x) = N @ (w1, theta1, w2, theta2)``. Returns shape
+    ``xi.shape + (4,)``.
+    """
+    xi = np.asarray(xi, dtype=float)
+    L = np.asarray(length, dtype=float)
+    x2, x3 = xi * xi, xi * xi * xi
+    return np.stack(
+        [1 - 3 * x2 + 2 * x3, L * (xi - 2 * x2 + x3), 3 * x2 - 2 * x3, L * (x3 - x2)], axis=-1
+    )
+
+
+def hermite_shape_derivatives(xi: np.ndarray, length: np.ndarray | float) -> np.ndarray:
+    """``dN/dx`` of :func:`hermite_shape_functions` (1/m for N1, N3; - for N2, N4)."""
+    xi = np.asarray(xi, dtype=float)
+    L = np.asarray(length, dtype=float)
+    x2 = xi * xi
+    return np.stack(
+        [(-6 * xi + 6 * x2) / L, 1 - 4 * xi + 3 * x2, (6 * xi - 6 * x2) / L, 3 * x2 - 2 * xi],
+        axis=-1,
+    )
+
+
+# --------------------------------------------------------------------------- mesh
+
+
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """Nodes and elements of a beam model.
+
+    Attributes
+    ----------
+    model : BeamModel
+    nodes : ndarray
+        Node coordinates (m), increasing; DOFs ``2 i`` (w) and ``2 i + 1`` (theta) at node i.
+    flexural_stiffness, mass_per_length : ndarray
+        Per element (N*m^2, kg/m; mass includes distributed added mass).
+    elements_per_span : int or None
+        The requested count (``None`` when a maximum length was given).
+    restrained : ndarray
+        Sorted full-numbering indices of the restrained DOFs.
+    """
+
+    model: BeamModel
+    nodes: np.ndarray
+    flexural_stiffness: np.ndarray
+    mass_per_length: np.ndarray
+    elements_per_span: int | None
+    restrained: np.ndarray
+    free: np.ndarray = field(init=False)
+
+    def __post_init__(self) -> None:
+        free = np.setdiff1d(np.arange(2 * self.nodes.size), self.restrained)
+        object.__setattr__(self, "free", free)
+
+    @property
+    def n_elements(self) -> int:
+        return self.nodes.size - 1
+
+    @property
+    def lengths(self) -> np.ndarray:
+        """Element lengths (m)."""
+        return np.diff(self.nodes)
+
+    def node_index(self, x: float) -> int:
+        """Index of the node at ``x`` (m); ValueError if there is none."""
+        i = int(np.argmin(np.abs(self.nodes - x)))
+        if abs(self.nodes[i] - x) > 1e-6:
+            raise ValueError(f"no mesh node at x = {x} m")
+        return i
+
+    def locate(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Element index and local coordinate ``xi`` in [0, 1] of points ``x`` (m)."""
+        x = np.asarray(x, dtype=float)
+        total = self.nodes[-1]
+        if np.any(x < -_GEOM_TOL) or np.any(x > total + _GEOM_TOL):
+            raise ValueError(f"points must lie on the beam, 0 <= x <= {total} m")
+        e = np.clip(np.searchsorted(self.nodes, x, side="right") - 1, 0, self.n_elements - 1)
+        L = self.lengths[e]
+        xi = np.clip((x - self.nodes[e]) / L, 0.0, 1.0)
+        return e, xi
+
+    def interpolation(self, x: np.ndarray, derivative: int = 0) -> sp.csr_matrix:
+        """Sparse ``G`` (len(x) by n_free) with ``w(x) = G @ u_free`` (or ``w'(x)``).
+
+        Built from the Hermite shape functions of the element containing each point; the
+        transpose distributes a point load ``F`` at ``x`` into consistent nodal loads
+        ``G.T @ F`` (work-equivalent, not snapped to a node).
+        """
+        if derivative not in (0, 1):
+            raise ValueError(f"derivative must be 0 or 1, got {derivative!r}")
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        e, xi = self.locate(x)
+        L = self.lengths[e]
+        n = hermite_shape_functions(xi, L) if derivative == 0 else hermite_shape_derivatives(xi, L)
+        cols_full = 2 * e[:, None] + np.arange(4)[None, :]
+        full_to_free = -np.ones(2 * self.nodes.size, dtype=int)
+        full_to_free[self.free] = np.arange(self.free.size)
+        cols = full_to_free[cols_full]
+        rows = np.repeat(np.arange(x.size), 4).reshape(-1, 4)
+        keep = cols >= 0
+        return sp.csr_matrix(
+            (n[keep], (rows[keep], cols[keep])), shape=(x.size, self.free.size)
+        )
+
+
+def _sub_intervals(a: float, b: float, n: int) -> np.ndarray:
+    """``n + 1`` equally spaced coordinates from a to b."""
+    return np.linspace(a, b, n + 1)
+
+
+def mesh_beam(
+    model: BeamModel,
+    *,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    extra_nodes: Sequence[float] = (),
+) -> Mesh:
+    """Mesh the beam with equal-length elements within every stretch between mesh points.
+
+    Mesh points (always nodes): span ends, segment and distributed-mass limits, point
+    masses and ``extra_nodes`` (response points, stationary load positions). A stretch
+    of length ``a`` inside a span of length ``L_s`` gets ``ceil(n a / L_s)`` elements for
+    ``elements_per_span = n`` (so at least ``n`` per span), or ``ceil(a / h_max)`` for
+    ``max_element_length = h_max``. Give at most one of the two; with neither,
+    :data:`DEFAULT_ELEMENTS_PER_SPAN` applies.
+    """
+    if elements_per_span is not None and max_element_length is not None:
+        raise ValueError("give elements_per_span or max_element_length, not both")
+    if max_element_length is None and elements_per_span is None:
+        elements_per_span = DEFAULT_ELEMENTS_PER_SPAN
+    if elements_per_span is not None and (
+        not isinstance(elements_per_span, (int, np.integer)) or elements_per_span < 1
+    ):
+        raise ValueError(f"elements_per_span must be an integer >= 1, got {elements_per_span!r}")
+    if max_element_length is not None:
+        _check_positive("max_element_length (m)", max_element_length)
+    total = model.total_length
+    extra = np.asarray(extra_nodes, dtype=float).ravel()
+    if np.any(extra < -_GEOM_TOL) or np.any(extra > total + _GEOM_TOL):
+        raise ValueError(f"extra nodes {extra.tolist()} must lie on the beam [0, {total}] m")
+    pts = _unique_points(np.concatenate([model.breakpoints(), np.clip(extra, 0.0, total)]))
+    ends = model.span_ends
+    nodes = [np.array([0.0])]
+    for a, b in zip(pts[:-1], pts[1:], strict=True):
+        if elements_per_span is not None:
+            s = int(np.clip(np.searchsorted(ends, 0.5 * (a + b)) - 1, 0, len(model.spans) - 1))
+            ls = model.spans[s].length
+            n = max(1, math.ceil(elements_per_span * (b - a) / ls - 1e-9))
+        else:
+            n = max(1, math.ceil((b - a) / max_element_length - 1e-9))
+        nodes.append(_sub_intervals(a, b, n)[1:])
+    x = np.concatenate(nodes)
+    mid = 0.5 * (x[:-1] + x[1:])
+    props = np.array([model.properties_at(float(c)) for c in mid])
+    added = np.array([model.added_mass_at(float(c)) for c in mid])
+    restrained = []
+    for xs, s in zip(ends, model.supports, strict=True):
+        i = int(np.argmin(np.abs(x - xs)))
+        rw, rt = SUPPORT_TYPES[s]
+        if rw:
+            restrained.append(2 * i)
+        if rt:
+            restrained.append(2 * i + 1)
+    return Mesh(
+        model=model,
+        nodes=x,
+        flexural_stiffness=props[:, 0],
+        mass_per_length=props[:, 1] + added,
+        elements_per_span=elements_per_span,
+        restrained=np.array(sorted(restrained), dtype=int),
+    )
+
+
+# ---------------------------------------------------------------------- assembly
+
+
+@dataclass(frozen=True, eq=False)
+class FeSystem:
+    """Assembled, constrained system ``M u'' + K u = f`` on the free DOFs.
+
+    Attributes
+    ----------
+    mesh : Mesh
+    stiffness, mass : scipy.sparse.csr_matrix
+        Reduced matrices (restrained DOFs removed), N/m-type and kg-type entries.
+    mass_matrix : str
+        ``"consistent"`` or ``"lumped"``.
+    """
+
+    mesh: Mesh
+    stiffness: sp.csr_matrix
+    mass: sp.csr_matrix
+    mass_matrix: str
+
+    @property
+    def n_dof(self) -> int:
+        return self.stiffness.shape[0]
+
+
+def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
+    """Assemble the global stiffness and mass matrices and remove the restrained DOFs.
+
+    Point masses are added to the deflection DOF of their node (a mesh node by
+    construction). ``mass_matrix`` is ``"consistent"`` (:func:`element_consistent_mass`)
+    or ``"lumped"`` (:func:`element_lumped_mass`).
+    """
+    if mass_matrix not in MASS_MATRICES:
+        raise ValueError(f"mass_matrix {mass_matrix!r} unknown; valid: {list(MASS_MATRICES)}")
+    element_mass = element_consistent_mass if mass_matrix == "consistent" else element_lumped_mass
+    n_full = 2 * mesh.nodes.size
+    rows, cols, kv, mv = [], [], [], []
+    for e, (L, ei, m) in enumerate(
+        zip(mesh.lengths, mesh.flexural_stiffness, mesh.mass_per_length, strict=True)
+    ):
+        dofs = 2 * e + np.arange(4)
+        rows.append(np.repeat(dofs, 4))
+        cols.append(np.tile(dofs, 4))
+        kv.append(element_stiffness(ei, L).ravel())
+        mv.append(element_mass(m, L).ravel())
+    for p in mesh.model.point_masses:
+        d = 2 * mesh.node_index(p.x)
+        rows.append(np.array([d]))
+        cols.append(np.array([d]))
+        kv.append(np.array([0.0]))
+        mv.append(np.array([p.mass]))
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    k = sp.csr_matrix((np.concatenate(kv), (r, c)), shape=(n_full, n_full))
+    m = sp.csr_matrix((np.concatenate(mv), (r, c)), shape=(n_full, n_full))
+    f = mesh.free
+    return FeSystem(mesh, k[f][:, f].tocsr(), m[f][:, f].tocsr(), mass_matrix)

@@ -1,0 +1,17 @@
+"""Renderers: each turns a :class:`~footcheck.report.Report` into text. Registry by format name."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from footcheck.render.json import render_json
+from footcheck.render.text import render_text
+from footcheck.report import Report
+
+#: ``--format`` name -> renderer(report, **options) -> str
+RENDERERS: dict[str, Callable[..., str]] = {
+    "text": render_text,
+    "json": render_json,
+}
+
+__all__ = ["RENDERERS", "Report", "render_json", "render_text"]
