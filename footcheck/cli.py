@@ -102,6 +102,8 @@ def analyse(
             for p in exc.problems:
                 _err(str(p))
             bad = True
+        except Exception as exc:  # noqa: BLE001 - a loader bug is internal, not the user's
+            raise _internal(exc, debug) from None
     if bad:
         raise typer.Exit(EXIT_INPUT)
     try:

@@ -67,6 +67,12 @@ def to_si(value: object, dim: Dimension) -> float:
             f"got {type(value).__name__}"
         )
     text = value.strip()
+    try:  # a bare number written as a string is a number in SI
+        number = float(text)
+    except ValueError:
+        number = None
+    if number is not None:
+        return _finite_or_raise(number, value)
     try:
         q = _registry().Quantity(text)
     except (pint.errors.PintError, ValueError, TypeError, SyntaxError, AttributeError) as exc:
@@ -79,7 +85,10 @@ def to_si(value: object, dim: Dimension) -> float:
             f"{value!r} has the wrong dimension for {dim.name}: it is {q.dimensionality}, "
             f"expected that of {dim.si_unit}"
         )
-    out = float(q.to(dim.si_unit).magnitude)
-    if not math.isfinite(out):
+    return _finite_or_raise(float(q.to(dim.si_unit).magnitude), value)
+
+
+def _finite_or_raise(x: float, value: object) -> float:
+    if not math.isfinite(x):
         raise UnitError(f"{value!r} is not finite")
-    return out
+    return x

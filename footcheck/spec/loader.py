@@ -54,15 +54,26 @@ def _pos(mark) -> tuple[int, int]:
 
 
 def _build(node, path: Path, marks: dict, dup: list, key_mark=None):
-    """Plain Python data from a composed node, recording marks and duplicate keys."""
+    """Plain Python data from a composed node, recording marks and key problems.
+
+    ``dup`` collects ``(path, (line, col), message)`` for duplicate and non-string keys.
+    """
     marks[path] = _Marks(key_mark, _pos(node.start_mark))
     if isinstance(node, yaml.MappingNode):
         out = {}
         for k_node, v_node in node.value:
-            key = _scalar(k_node)
+            key = _scalar(k_node) if isinstance(k_node, yaml.ScalarNode) else None
+            kpos = _pos(k_node.start_mark)
+            if not isinstance(key, str):
+                got = (repr(k_node.value) if isinstance(k_node, yaml.ScalarNode)
+                       else "a list" if isinstance(k_node, yaml.SequenceNode) else "a mapping")
+                dup.append((path, kpos, f"keys must be strings, got {got}"))
+                continue
             if key in out:
-                dup.append((path + (key,), _pos(k_node.start_mark)))
-            out[key] = _build(v_node, path + (key,), marks, dup, _pos(k_node.start_mark))
+                first = marks[path + (key,)].key
+                dup.append((path + (key,), kpos, f"duplicate key {key!r} (first given on line "
+                                                 f"{first[0]})"))
+            out[key] = _build(v_node, path + (key,), marks, dup, kpos)
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_build(v, path + (i,), marks, dup) for i, v in enumerate(node.value)]
@@ -131,7 +142,7 @@ def _message(err: dict, path: Path, exists: bool) -> str:
         key = str(path[-1])
         if model is not None:
             valid = list(model.model_fields)
-            near = difflib.get_close_matches(key, valid, n=1, cutoff=0.5)
+            near = _near_keys(path)
             hint = f"did you mean {near[0]!r}? " if near else ""
             return f"unknown key {key!r}; {hint}valid keys: {', '.join(valid)}"
         return f"unknown key {key!r}"
@@ -144,6 +155,20 @@ def _message(err: dict, path: Path, exists: bool) -> str:
                 "bool_type", "bool_parsing", "too_short", "too_long", "int_from_float"):
         msg += f" (got {err.get('input')!r})"
     return msg
+
+
+def _near_keys(path: Path) -> list[str]:
+    """The valid key nearest the unknown key at ``path`` (empty list if none)."""
+    model = _model_at(path[:-1])
+    if model is None:
+        return []
+    return difflib.get_close_matches(str(path[-1]), list(model.model_fields), n=1, cutoff=0.5)
+
+
+def _get(data, path: Path):
+    for elem in path:
+        data = data[elem]
+    return data
 
 
 def _dotted(path: Path) -> str:
@@ -165,7 +190,10 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = _pos(mark) if mark else (1, 1)
-        msg = f"YAML syntax error: {exc.problem or exc.context}"
+        what = exc.problem or exc.context
+        if exc.problem and exc.context and exc.problem.startswith("but "):
+            what = f"{exc.context}, {exc.problem}"  # "expected a single document ..., but ..."
+        msg = f"YAML syntax error: {what}"
         raise SpecError([Problem(filename, line, col, "", msg)]) from None
     except yaml.YAMLError as exc:
         raise SpecError([Problem(filename, 1, 1, "", f"YAML error: {exc}")]) from None
@@ -178,8 +206,9 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line, col = _pos(mark) if mark else (1, 1)
-        raise SpecError([Problem(filename, line, col, "", f"YAML error: {exc}")]) from None
-    problems = [Problem(filename, *pos, _dotted(p), "duplicate key") for p, pos in dup]
+        what = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise SpecError([Problem(filename, line, col, "", f"YAML error: {what}")]) from None
+    problems = [Problem(filename, *pos, _dotted(p), msg) for p, pos, msg in dup]
     if not isinstance(data, dict):
         line, col = marks[()].value
         problems.append(Problem(filename, line, col, "",
@@ -188,13 +217,24 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
     try:
         spec = Spec.model_validate(data)
     except ValidationError as exc:
-        for err in exc.errors():
-            path, exists = _resolve(err["loc"], data)
+        errors = [(err, *_resolve(err["loc"], data)) for err in exc.errors()]
+        # A misspelt key ("mas") also makes its field ("mass") missing: one problem, one
+        # line -- the unknown-key line, which suggests the field.
+        suggested = {path[:-1] + (near,) for err, path, _ in errors
+                     if err["type"] == "extra_forbidden" and path
+                     for near in _near_keys(path)}
+        for err, path, exists in errors:
+            if err["type"] == "missing" and not exists and path in suggested:
+                continue
             if exists:
                 m = marks.get(path, marks[()])
-                pos = m.key if err["type"] == "extra_forbidden" and m.key else m.value
+                # a whole mapping (model-level error) is pointed at by its key, not by
+                # its first child
+                at_key = err["type"] == "extra_forbidden" or isinstance(_get(data, path), dict)
+                pos = m.key if at_key and m.key else m.value
             else:
-                pos = marks.get(path[:-1], marks[()]).value
+                m = marks.get(path[:-1], marks[()])
+                pos = m.key or m.value  # the mapping that lacks the field, by its key
             problems.append(Problem(filename, *pos, _dotted(path), _message(err, path, exists)))
         problems.sort(key=lambda p: (p.line, p.col))
         raise SpecError(problems) from None
