@@ -1,0 +1,758 @@
+"""MDF response of the beam to one walking pedestrian: modal superposition and a Newmark check.
+
+Modal superposition (Clough & Penzien, *Dynamics of Structures*, Ch. 12) with
+mass-normalised modes ``phi_n`` (:mod:`footcheck.fe.modal`)::
+
+    q_n'' + 2 zeta_n omega_n q_n' + omega_n^2 q_n = p_n(t),   p_n(t) = phi_n(x_F(t)) F(t)
+    a(x_r, t) = sum_n phi_n(x_r) q_n''(t)
+
+where ``F(t)`` is the walking force (paper, Eq. 1 with Table 2 harmonics) and
+``phi_n(x)`` is the Hermite interpolation of the mode: the point load is distributed to
+the nodes of the element it stands on as consistent (work-equivalent) nodal loads.
+
+Integrators (all start from rest):
+
+``closed-form`` (stationary walker)
+    ``p_n`` is a sum of harmonics, so each modal equation is solved exactly with
+    :class:`footcheck.dynamics.sdof.ClosedFormResponse`; the peak is the sampled maximum
+    refined on the closed form (:func:`footcheck.dynamics.sdof.peak_abs`). No time-step
+    error.
+``foh-exact`` (moving walker)
+    ``p_n`` is sampled at step ``h`` and taken piecewise linear (first-order hold); each
+    modal equation is then integrated exactly (complex modal form, recurrence run by
+    :func:`scipy.signal.lfilter`). Only the force interpolation errs: a force harmonic at
+    ``Omega`` passes with gain ``sinc^2(Omega h / 2) >= 1 - (Omega h)^2 / 12``, so
+    ``h = sqrt(12 tol) / Omega_max`` bounds the error of the resonant response by
+    ``tol`` (default 1e-4). The peak between samples is refined on the exact
+    intra-step solution.
+``newmark`` (cross-check)
+    Average-acceleration Newmark (gamma = 1/2, beta = 1/4) on the full system
+    ``M u'' + C u' + K u = f`` with the modal damping matrix
+    ``C = M Phi diag(2 zeta omega) Phi^T M`` (every mode of the mesh, so each has
+    exactly its ratio). Second-order, period error ~ (omega h)^2 / 12 (Chopra,
+    *Dynamics of Structures*, Section 5.4).
+
+Start-up (``STARTUP_TREATMENTS``): Eq. 1 with the Table 2 phases starts with a jump
+``F(0) = 0.5 P``. A jump excites every mode with an acceleration amplitude
+``phi_n(x_F) phi_n(x_r) F(0)`` independent of ``omega_n``, so without treatment the
+early peak grows with the number of modes, i.e. with the mesh.
+
+``"cutoff"`` (default)
+    Abrupt load; only modes up to the cut-off (default 1.5 x highest load harmonic,
+    :func:`footcheck.fe.modal.default_cutoff_hz`) contribute. For the Newmark check the
+    load is projected on the same modes, ``f -> M Phi_k Phi_k^T f``.
+``"ramp"``
+    The force is multiplied by ``r(t) = (1 - cos(pi t / T_r)) / 2`` for ``t < T_r``
+    (default ``T_r`` = 1 s); same modes as ``"cutoff"``.
+``"none"``
+    Abrupt load and every mode of the mesh (unless ``n_modes``/``cutoff_hz`` is given);
+    the peak is then mesh dependent. For diagnosis only.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as sla
+from scipy.signal import lfilter
+
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.fe.beam import BeamModel, FeSystem, assemble, mesh_beam
+from footcheck.fe.modal import ModalBasis, default_cutoff_hz, modal_analysis, solve_modes
+from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time, murray_table3
+
+STARTUP_TREATMENTS = ("cutoff", "ramp", "none")
+LOAD_CASES = ("stationary", "moving")
+
+#: Default half-cosine ramp duration (s) for ``startup="ramp"``.
+DEFAULT_RAMP_TIME = 1.0
+#: Output samples per period of the highest frequency for the closed-form record.
+SAMPLES_PER_PERIOD = 40
+#: Default bound on the first-order-hold force-interpolation error (relative).
+FOH_TOLERANCE = 1e-4
+#: Free-vibration record after the moving walker leaves, in fundamental periods.
+FREE_VIBRATION_PERIODS = 2.0
+#: Steady-state criterion: transient decayed to 1/STEADY_STATE_RATIO.
+STEADY_STATE_RATIO = 1000.0
+
+
+class ConvergenceError(RuntimeError):
+    """The mesh-refinement loop did not reach the tolerance."""
+
+
+@dataclass(frozen=True, eq=False)
+class MdfResult:
+    """Result of one MDF analysis.
+
+    Attributes
+    ----------
+    case : str
+        ``"stationary"`` or ``"moving"``.
+    frequencies : ndarray
+        Natural frequencies (Hz) of the modes used.
+    damping : ndarray
+        Modal damping ratios of those modes (-).
+    peak_acceleration : float
+        Largest ``|a|`` (m/s^2) over all response points and the whole record.
+    time_of_peak : float
+        When it occurs (s).
+    peak_point : float
+        Where it occurs (m).
+    response_points : tuple of float
+        Response coordinates (m).
+    peaks : ndarray
+        Peak ``|a|`` (m/s^2) per response point.
+    time : ndarray
+        Record times (s).
+    acceleration : ndarray
+        Acceleration (m/s^2) at the response points, shape (n_points, len(time)).
+    n_elements, elements_per_span, n_modes : int
+        Mesh size (``elements_per_span`` is None for a length-controlled mesh) and modes.
+    integrator : str
+        ``"closed-form"``, ``"foh-exact"`` or ``"newmark"``.
+    dt : float
+        Integration step (s); for ``closed-form`` the output sampling step.
+    startup : str
+        Start-up treatment, one of :data:`STARTUP_TREATMENTS`.
+    step_frequency : float
+        f_s (Hz).
+    speed : float or None
+        Walking speed (m/s) for the moving case.
+    load_position : float or None
+        Stationary walker position (m).
+    convergence : tuple of (int, float)
+        ``(elements_per_span, peak)`` of each mesh tried by :func:`converge_mesh`.
+    """
+
+    case: str
+    frequencies: np.ndarray
+    damping: np.ndarray
+    peak_acceleration: float
+    time_of_peak: float
+    peak_point: float
+    response_points: tuple[float, ...]
+    peaks: np.ndarray
+    time: np.ndarray
+    acceleration: np.ndarray
+    n_elements: int
+    elements_per_span: int | None
+    n_modes: int
+    integrator: str
+    dt: float
+    startup: str
+    step_frequency: float
+    speed: float | None = None
+    load_position: float | None = None
+    convergence: tuple[tuple[int, float], ...] = ()
+
+
+# ----------------------------------------------------------------- small formulas
+
+
+def steady_state_duration(zeta: float, omega: float, ratio: float = STEADY_STATE_RATIO) -> float:
+    """Time (s) for the free transient ``exp(-zeta omega t)`` to decay to ``1/ratio``.
+
+    ``t = ln(ratio) / (zeta omega)`` (Chopra, Section 3.2); ratio 1000 -> 6.91/(zeta omega).
+    """
+    return math.log(ratio) / (zeta * omega)
+
+
+def foh_time_step(omega_max: float, tol: float = FOH_TOLERANCE) -> float:
+    """Step ``h = sqrt(12 tol) / Omega_max`` (s) of the first-order-hold integrator.
+
+    Linear interpolation passes a harmonic at ``Omega`` with gain
+    ``sinc^2(Omega h/2) = 1 - (Omega h)^2/12 + O(h^4)`` (Fourier transform of the hat
+    function; Franklin, Powell & Workman, *Digital Control of Dynamic Systems*, 3rd ed.,
+    Section 6.3.2), so the relative error on that harmonic's response is <= ``tol``.
+    """
+    return math.sqrt(12.0 * tol) / omega_max
+
+
+def half_cosine_ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
+    """``r(t) = (1 - cos(pi t / T_r)) / 2`` for ``t < T_r``, 1 after; smooth start of a load."""
+    t = np.asarray(t, dtype=float)
+    return np.where(t < ramp_time, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, None) / ramp_time)), 1.0)
+
+
+def default_response_point(model: BeamModel) -> float:
+    """Mid-point (m) of the longest span (the first of equal ones)."""
+    lengths = [s.length for s in model.spans]
+    i = int(np.argmax(lengths))
+    return float(model.span_ends[i] + 0.5 * lengths[i])
+
+
+def _phi1(z: np.ndarray) -> np.ndarray:
+    """``(e^z - 1) / z`` with its series near 0."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 1e-4
+    zs = np.where(small, 1.0, z)
+    return np.where(small, 1 + z / 2 + z * z / 6, np.expm1(zs) / zs)
+
+
+def _phi2(z: np.ndarray) -> np.ndarray:
+    """``(e^z - 1 - z) / z^2`` with its series near 0."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 1e-3
+    zs = np.where(small, 1.0, z)
+    return np.where(small, 0.5 + z / 6 + z * z / 24 + z**3 / 120, (np.expm1(zs) - zs) / zs**2)
+
+
+# ------------------------------------------------------------------ preparation
+
+
+@dataclass(frozen=True, eq=False)
+class _Setup:
+    system: FeSystem
+    basis: ModalBasis
+    zeta: np.ndarray
+    points: tuple[float, ...]
+
+
+def _damping_array(damping: float | Sequence[float], n: int) -> np.ndarray:
+    z = np.atleast_1d(np.asarray(damping, dtype=float))
+    if z.size == 1:
+        z = np.full(n, float(z[0]))
+    elif z.size < n:
+        raise ValueError(f"{n} modes are used but only {z.size} damping ratios were given")
+    z = z[:n]
+    if np.any(~(z > 0)) or np.any(z >= 1):
+        raise ValueError(f"damping ratios must lie in (0, 1), got {z.tolist()}")
+    return z
+
+
+def _check_startup(startup: str) -> None:
+    if startup not in STARTUP_TREATMENTS:
+        raise ValueError(f"startup {startup!r} unknown; valid: {list(STARTUP_TREATMENTS)}")
+
+
+def _setup(
+    model: BeamModel,
+    load: WalkingLoad,
+    response_points: float | Sequence[float] | None,
+    extra_nodes: Sequence[float],
+    *,
+    damping: float | Sequence[float],
+    startup: str,
+    elements_per_span: int | None,
+    max_element_length: float | None,
+    mass_matrix: str,
+    n_modes: int | None,
+    cutoff_hz: float | None,
+) -> _Setup:
+    _check_startup(startup)
+    if response_points is None:
+        points: tuple[float, ...] = (default_response_point(model),)
+    else:
+        points = tuple(float(x) for x in np.atleast_1d(np.asarray(response_points, dtype=float)))
+    mesh = mesh_beam(
+        model,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        extra_nodes=[*points, *extra_nodes],
+    )
+    system = assemble(mesh, mass_matrix)
+    if n_modes is None and cutoff_hz is None and startup != "none":
+        cutoff_hz = default_cutoff_hz(load)
+    basis = modal_analysis(system, n_modes=n_modes, cutoff_hz=cutoff_hz)
+    return _Setup(system, basis, _damping_array(damping, basis.n_modes), points)
+
+
+def _result(case: str, s: _Setup, time: np.ndarray, acc_fun, grid_acc, **kw) -> MdfResult:
+    """Peaks per point (refined on ``acc_fun`` if given), then the result object."""
+    peaks, whens = [], []
+    for j in range(len(s.points)):
+        if acc_fun is None:
+            k = int(np.argmax(np.abs(grid_acc[j])))
+            pk, tk = float(abs(grid_acc[j, k])), float(time[k])
+        else:
+            pk, tk = peak_abs(lambda t, j=j: acc_fun(t)[j], time, n_refine=8)
+        peaks.append(pk)
+        whens.append(tk)
+    j = int(np.argmax(peaks))
+    mesh = s.system.mesh
+    return MdfResult(
+        case=case,
+        frequencies=s.basis.frequencies,
+        damping=s.zeta,
+        peak_acceleration=peaks[j],
+        time_of_peak=whens[j],
+        peak_point=s.points[j],
+        response_points=s.points,
+        peaks=np.array(peaks),
+        time=time,
+        acceleration=grid_acc,
+        n_elements=mesh.n_elements,
+        elements_per_span=mesh.elements_per_span,
+        n_modes=s.basis.n_modes,
+        **kw,
+    )
+
+
+# ------------------------------------------------------- stationary: closed form
+
+
+def _cos_modulated(force: HarmonicForce, omega_m: float) -> HarmonicForce:
+    """``force * cos(omega_m t)``: ``cos(W t + p) cos(w t) = [cos((W+w)t+p) + cos((W-w)t+p)]/2``."""
+    a, w, p = force.amplitude, force.omega, force.phase
+    return HarmonicForce(
+        np.concatenate([0.5 * a, 0.5 * a]),
+        np.concatenate([w + omega_m, w - omega_m]),
+        np.concatenate([p, p]),
+    )
+
+
+def _ramped_pieces(
+    osc: Oscillator, force: HarmonicForce, ramp_time: float
+) -> tuple[ClosedFormResponse, ClosedFormResponse]:
+    """Exact response to ``r(t) F(t)``: a sum of harmonics up to T_r, then F from the state at T_r."""
+    half = HarmonicForce(0.5 * force.amplitude, force.omega, force.phase)
+    mod = _cos_modulated(half, math.pi / ramp_time)
+    ramped = HarmonicForce(
+        np.concatenate([half.amplitude, -mod.amplitude]),
+        np.concatenate([half.omega, mod.omega]),
+        np.concatenate([half.phase, mod.phase]),
+    )
+    first = ClosedFormResponse(osc, ramped)
+    x, v, _ = first.state(np.array([ramp_time]))
+    second = ClosedFormResponse(osc, force, t0=ramp_time, x0=float(x[0]), v0=float(v[0]))
+    return first, second
+
+
+def _output_grid(freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float) -> np.ndarray:
+    """Sampling grid: ``SAMPLES_PER_PERIOD`` per period of the load and of each mode while its
+    free vibration is alive (``ln(1000)/(zeta omega)``), over ``[0, duration]``."""
+    parts = [np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load)), [duration]]
+    for f, z in zip(freqs_hz, zeta, strict=True):
+        if f <= f_load:
+            continue
+        t_alive = min(duration, steady_state_duration(z, 2 * math.pi * f))
+        parts.append(np.arange(0.0, t_alive, 1.0 / (SAMPLES_PER_PERIOD * f)))
+    return np.unique(np.concatenate(parts))
+
+
+def stationary_response(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequency: float,
+    *,
+    position: float | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    duration: float | None = None,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> MdfResult:
+    """Walker stepping on the spot at ``position`` (load case V1 of the paper).
+
+    Each modal force ``phi_n(x_p) F(t)`` is a sum of harmonics, integrated exactly from
+    rest (:class:`~footcheck.dynamics.sdof.ClosedFormResponse`, unit modal mass).
+
+    Parameters
+    ----------
+    model, load : BeamModel, WalkingLoad
+    step_frequency : float
+        f_s (Hz).
+    position : float, optional
+        Walker position (m); default the response point (mid-point of the longest span).
+    response_points : float or sequence, optional
+        Where the acceleration is wanted (m); default :func:`default_response_point`.
+    damping : float or sequence
+        Modal damping ratio(s) (-), one value for all modes or one per mode.
+    duration : float, optional
+        Record length (s); default :func:`steady_state_duration` of mode 1 (the
+        transient has decayed to 0.1 %, so the peak from rest includes the steady state).
+    startup : {"cutoff", "ramp", "none"}
+        Start-up treatment (module docstring).
+    ramp_time : float
+        ``T_r`` (s) for ``startup="ramp"``.
+    elements_per_span, max_element_length, mass_matrix
+        Mesh and mass matrix (:func:`~footcheck.fe.beam.mesh_beam`,
+        :func:`~footcheck.fe.beam.assemble`).
+    n_modes, cutoff_hz
+        Mode selection; default the cut-off of :func:`~footcheck.fe.modal.default_cutoff_hz`.
+    """
+    if response_points is None and position is not None:
+        response_points = position
+    s = _setup(
+        model, load, response_points, [] if position is None else [position],
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    xp = s.points[0] if position is None else float(position)
+    amp, omg, phs = load.components(step_frequency)
+    if duration is None:
+        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
+    if startup == "ramp" and not 0 < ramp_time < duration:
+        raise ValueError(f"ramp_time must lie in (0, duration = {duration} s), got {ramp_time}")
+    phi_p = s.basis.shape_at(xp)[0]
+    phi_r = s.basis.shape_at(np.array(s.points))  # (n_points, n_modes)
+    pieces = []
+    for n in range(s.basis.n_modes):
+        osc = Oscillator(1.0, float(s.basis.omega[n]), float(s.zeta[n]))
+        force = HarmonicForce(phi_p[n] * amp, omg, phs)
+        if startup == "ramp":
+            pieces.append(_ramped_pieces(osc, force, ramp_time))
+        else:
+            pieces.append((ClosedFormResponse(osc, force),))
+
+    def acc(t: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        q = np.empty((len(pieces), t.size))
+        for n, p in enumerate(pieces):
+            if len(p) == 1:
+                q[n] = p[0].acceleration(t)
+            else:
+                early = t < ramp_time
+                q[n, early] = p[0].acceleration(t[early])
+                q[n, ~early] = p[1].acceleration(t[~early])
+        return phi_r @ q
+
+    f_load = max(omg) / (2 * math.pi)
+    time = _output_grid(s.basis.frequencies, s.zeta, f_load, duration)
+    return _result(
+        "stationary", s, time, acc, acc(time),
+        integrator="closed-form", dt=1.0 / (SAMPLES_PER_PERIOD * f_load), startup=startup,
+        step_frequency=float(step_frequency), load_position=xp,
+    )
+
+
+# ------------------------------------------------------------ moving: FOH exact
+
+
+def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable | None) -> float:
+    if speed is not None:
+        if not speed > 0:
+            raise ValueError(f"speed must be > 0 m/s, got {speed!r}")
+        return float(speed)
+    v = (table or murray_table3())(step_frequency)
+    if not v > 0:
+        raise ValueError(f"speed table gives v = {v} m/s at f_s = {step_frequency} Hz")
+    return v
+
+
+def _moving_modal_forces(
+    s: _Setup, load: WalkingLoad, step_frequency: float, speed: float, t: np.ndarray,
+    startup: str, ramp_time: float,
+) -> np.ndarray:
+    """``p_n(t_k) = phi_n(v t_k) F(t_k)`` (N/sqrt(kg)), zero after the walker has left."""
+    total = s.system.mesh.model.total_length
+    on = t <= crossing_time(total, speed) * (1 + 1e-12)
+    f = load.force(t, step_frequency) * on
+    if startup == "ramp":
+        f = f * half_cosine_ramp(t, ramp_time)
+    p = np.zeros((t.size, s.basis.n_modes))
+    p[on] = s.basis.shape_at(np.minimum(speed * t[on], total)) * f[on, None]
+    return p
+
+
+@dataclass(frozen=True, eq=False)
+class _FohModal:
+    """Exact response of unit-mass modal oscillators to piecewise-linear forces on a uniform grid."""
+
+    omega: np.ndarray
+    zeta: np.ndarray
+    h: float
+    p: np.ndarray  # (n_t, n_modes)
+    eta: np.ndarray  # (n_t, n_modes) complex: q = Im(eta)/omega_d
+
+    @classmethod
+    def run(cls, omega: np.ndarray, zeta: np.ndarray, h: float, p: np.ndarray) -> _FohModal:
+        lam = -zeta * omega + 1j * omega * np.sqrt(1 - zeta**2)
+        eta = np.zeros(p.shape, dtype=complex)
+        for n in range(omega.size):
+            z = lam[n] * h
+            g1 = h * _phi2(z)
+            g0 = h * _phi1(z) - g1
+            u = g0 * p[:-1, n] + g1 * p[1:, n]
+            eta[1:, n] = lfilter([1.0], [1.0, -np.exp(z)], u)
+        return cls(omega, zeta, h, p, eta)
+
+    @property
+    def lam(self) -> np.ndarray:
+        return -self.zeta * self.omega + 1j * self.omega * np.sqrt(1 - self.zeta**2)
+
+    def modal_acceleration(self, t: np.ndarray | None = None) -> np.ndarray:
+        """``q_n''`` (n_t, n_modes) on the grid, or at any times ``t`` (exact intra-step)."""
+        lam = self.lam
+        wd = lam.imag
+        if t is None:
+            return np.imag(self.eta * lam**2) / wd + self.p
+        t = np.asarray(t, dtype=float)
+        k = np.clip(np.floor(t / self.h).astype(int), 0, self.p.shape[0] - 2)
+        s = np.clip(t - k * self.h, 0.0, self.h)[:, None]
+        p0, p1 = self.p[k], self.p[k + 1]
+        z = lam[None, :] * s
+        eta = np.exp(z) * self.eta[k] + p0 * s * _phi1(z) + (p1 - p0) * (s * s / self.h) * _phi2(z)
+        ps = p0 + (p1 - p0) * s / self.h
+        return np.imag(eta * lam**2) / wd + ps
+
+
+def moving_response(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequency: float,
+    *,
+    speed: float | None = None,
+    speed_table: SpeedTable | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    free_vibration_time: float | None = None,
+    foh_tolerance: float = FOH_TOLERANCE,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> MdfResult:
+    """Walker crossing the whole bridge at constant speed from x = 0 (load case V2 of the paper).
+
+    Modal forces ``phi_n(v t) F(t)`` (consistent nodal loads of the point load) are
+    integrated by the ``foh-exact`` scheme at ``h = foh_time_step(Omega_max,
+    foh_tolerance)``, ``Omega_max`` = the larger of the highest load harmonic and the
+    highest mode kept below the default cut-off (modes above it, used only with
+    ``startup="none"``, are integrated exactly for the sampled force but not resolved
+    in the output). The record runs over the crossing ``t_d = L_tot / v`` plus
+    ``free_vibration_time`` (default :data:`FREE_VIBRATION_PERIODS` fundamental periods)
+    of free vibration, integrated exactly with zero force.
+
+    Parameters
+    ----------
+    speed : float, optional
+        Walking speed (m/s); default ``speed_table(step_frequency)``.
+    speed_table : SpeedTable, optional
+        Default :func:`footcheck.loads.walking.murray_table3` (paper, Table 3, linear
+        interpolation with linear extrapolation).
+    foh_tolerance : float
+        Relative error bound of the force interpolation (see :func:`foh_time_step`).
+
+    Other parameters are as for :func:`stationary_response`.
+    """
+    v = _walker_speed(step_frequency, speed, speed_table)
+    s = _setup(
+        model, load, response_points, [],
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    t_d = crossing_time(model.total_length, v)
+    if free_vibration_time is None:
+        free_vibration_time = FREE_VIBRATION_PERIODS * 2 * math.pi / float(s.basis.omega[0])
+    if startup == "ramp" and not 0 < ramp_time < t_d:
+        raise ValueError(f"ramp_time must lie in (0, t_d = {t_d} s), got {ramp_time}")
+    _, omg, _ = load.components(step_frequency)
+    w_modes = s.basis.omega[s.basis.omega <= 2 * math.pi * default_cutoff_hz(load)]
+    omega_max = max(float(np.max(omg)), float(np.max(w_modes, initial=0.0)))
+    h = foh_time_step(omega_max, foh_tolerance)
+    n_steps = math.ceil((t_d + free_vibration_time) / h)
+    time = np.arange(n_steps + 1) * h
+    p = _moving_modal_forces(s, load, step_frequency, v, time, startup, ramp_time)
+    foh = _FohModal.run(s.basis.omega, s.zeta, h, p)
+    phi_r = s.basis.shape_at(np.array(s.points))
+
+    def acc(t: np.ndarray) -> np.ndarray:
+        return phi_r @ foh.modal_acceleration(t).T
+
+    grid = phi_r @ foh.modal_acceleration().T
+    return _result(
+        "moving", s, time, acc, grid,
+        integrator="foh-exact", dt=h, startup=startup,
+        step_frequency=float(step_frequency), speed=v,
+    )
+
+
+# ---------------------------------------------------------- full-system Newmark
+
+
+def modal_damping_matrix(mass: np.ndarray, shapes: np.ndarray, omega: np.ndarray,
+                         zeta: np.ndarray) -> np.ndarray:
+    """``C = M Phi diag(2 zeta omega) Phi^T M`` for mass-normalised ``Phi`` (N*s/m-type).
+
+    With the complete set of modes, ``Phi^T C Phi = diag(2 zeta_n omega_n)`` exactly
+    (Chopra, *Dynamics of Structures*, Section 11.4, Eq. 11.4.10).
+    """
+    mp = mass @ shapes
+    return (mp * (2.0 * zeta * omega)) @ mp.T
+
+
+def newmark_response(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequency: float,
+    *,
+    case: str = "stationary",
+    dt: float,
+    duration: float | None = None,
+    position: float | None = None,
+    speed: float | None = None,
+    speed_table: SpeedTable | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    free_vibration_time: float | None = None,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> MdfResult:
+    """Cross-check: direct average-acceleration Newmark on the full FE system.
+
+    ``M u'' + C u' + K u = f(t)`` with the modal damping matrix of every mode of the mesh
+    (:func:`modal_damping_matrix`; modes beyond a given list of ratios take the last one).
+    The load is the consistent nodal load of the walker projected on the modes the modal
+    solution keeps, ``f -> M Phi_k Phi_k^T f`` (identity when all are kept), so that
+    both solve the same problem and differ only by the time integration. The peak is the
+    plain maximum of the sampled record. Arguments as for :func:`stationary_response` /
+    :func:`moving_response`; ``dt`` (s) is the Newmark step.
+    """
+    if case not in LOAD_CASES:
+        raise ValueError(f"case {case!r} unknown; valid: {list(LOAD_CASES)}")
+    if not dt > 0:
+        raise ValueError(f"dt must be > 0 s, got {dt!r}")
+    if case == "stationary" and response_points is None and position is not None:
+        response_points = position
+    extra = [position] if (case == "stationary" and position is not None) else []
+    s = _setup(
+        model, load, response_points, extra,
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    k = s.system.stiffness.toarray()
+    m = s.system.mass.toarray()
+    w_all, phi_all = solve_modes(s.system)
+    z = np.atleast_1d(np.asarray(damping, dtype=float))
+    z_all = np.concatenate([s.zeta, np.full(w_all.size - s.zeta.size, z[-1])])
+    c = modal_damping_matrix(m, phi_all, w_all, z_all)
+    mphi = m @ s.basis.shapes  # projection of nodal loads on kept modes: M Phi_k (Phi_k^T f)
+
+    if case == "stationary":
+        xp = s.points[0] if position is None else float(position)
+        if duration is None:
+            duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
+        n_steps = math.ceil(duration / dt)
+        time = np.arange(n_steps + 1) * dt
+        f_t = load.force(time, step_frequency)
+        if startup == "ramp":
+            f_t = f_t * half_cosine_ramp(time, ramp_time)
+        modal_p = s.basis.shape_at(xp)[0][None, :] * f_t[:, None]
+        v = None
+    else:
+        v = _walker_speed(step_frequency, speed, speed_table)
+        t_d = crossing_time(model.total_length, v)
+        if free_vibration_time is None:
+            free_vibration_time = FREE_VIBRATION_PERIODS * 2 * math.pi / float(s.basis.omega[0])
+        n_steps = math.ceil((t_d + free_vibration_time) / dt)
+        time = np.arange(n_steps + 1) * dt
+        modal_p = _moving_modal_forces(s, load, step_frequency, v, time, startup, ramp_time)
+        xp = None
+
+    g_r = s.system.mesh.interpolation(np.array(s.points)).toarray()
+    gamma, beta = 0.5, 0.25
+    a1 = m / (beta * dt**2) + gamma / (beta * dt) * c
+    a2 = m / (beta * dt) + (gamma / beta - 1.0) * c
+    a3 = (1.0 / (2.0 * beta) - 1.0) * m + dt * (gamma / (2.0 * beta) - 1.0) * c
+    lu = sla.lu_factor(k + a1)
+    n = k.shape[0]
+    u, vel = np.zeros(n), np.zeros(n)
+    acc = sla.solve(m, mphi @ modal_p[0], assume_a="pos")
+    out = np.empty((len(s.points), time.size))
+    out[:, 0] = g_r @ acc
+    for i in range(n_steps):
+        rhs = mphi @ modal_p[i + 1] + a1 @ u + a2 @ vel + a3 @ acc
+        u_new = sla.lu_solve(lu, rhs)
+        vel_new = (gamma / (beta * dt)) * (u_new - u) + (1 - gamma / beta) * vel + dt * (
+            1 - gamma / (2 * beta)
+        ) * acc
+        acc = (u_new - u) / (beta * dt**2) - vel / (beta * dt) - (1 / (2 * beta) - 1) * acc
+        u, vel = u_new, vel_new
+        out[:, i + 1] = g_r @ acc
+    return _result(
+        case, s, time, None, out,
+        integrator="newmark", dt=float(dt), startup=startup,
+        step_frequency=float(step_frequency), speed=v, load_position=xp,
+    )
+
+
+# ------------------------------------------------------------------ convergence
+
+
+ANALYSES: dict[str, Callable[..., MdfResult]] = {
+    "stationary": stationary_response,
+    "moving": moving_response,
+}
+
+
+def converge_mesh(
+    analysis: Callable[[int], MdfResult],
+    *,
+    start: int = 4,
+    tol: float = 1e-3,
+    max_elements_per_span: int = 256,
+) -> MdfResult:
+    """Repeat ``analysis(elements_per_span)`` doubling the mesh until two peaks agree.
+
+    Stops when ``|a_k - a_{k-1}| <= tol * |a_k|`` (the paper's Section 2.2 procedure,
+    with a stated tolerance, default 0.1 %) and returns the finer result with the
+    history in ``convergence``.
+
+    Raises
+    ------
+    ConvergenceError
+        If ``max_elements_per_span`` is passed first.
+    """
+    if start < 1:
+        raise ValueError(f"start must be >= 1, got {start}")
+    history: list[tuple[int, float]] = []
+    n, prev = start, None
+    while n <= max_elements_per_span:
+        res = analysis(n)
+        history.append((n, res.peak_acceleration))
+        if prev is not None and abs(res.peak_acceleration - prev) <= tol * abs(res.peak_acceleration):
+            return dataclasses.replace(res, convergence=tuple(history))
+        prev, n = res.peak_acceleration, 2 * n
+    raise ConvergenceError(
+        f"peak acceleration not converged to {tol:.2%} up to {max_elements_per_span} elements "
+        f"per span; history (elements per span, m/s^2): {history}"
+    )
+
+
+def mdf_response(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequency: float,
+    case: str,
+    *,
+    tol: float = 1e-3,
+    start: int = 4,
+    max_elements_per_span: int = 256,
+    **options,
+) -> MdfResult:
+    """Default MDF path: :data:`ANALYSES` ``[case]`` inside :func:`converge_mesh`.
+
+    ``options`` are passed to :func:`stationary_response` or :func:`moving_response`
+    (not ``elements_per_span`` / ``max_element_length``, which the loop sets).
+    """
+    if case not in ANALYSES:
+        raise ValueError(f"case {case!r} unknown; valid: {sorted(ANALYSES)}")
+    for key in ("elements_per_span", "max_element_length"):
+        if key in options:
+            raise ValueError(f"{key} is set by the convergence loop; do not pass it")
+    fun = ANALYSES[case]
+    return converge_mesh(
+        lambda n: fun(model, load, step_frequency, elements_per_span=n, **options),
+        start=start, tol=tol, max_elements_per_span=max_elements_per_span,
+    )
