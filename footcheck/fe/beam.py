@@ -540,15 +540,12 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
         raise ValueError(f"mass_matrix {mass_matrix!r} unknown; valid: {list(MASS_MATRICES)}")
     element_mass = element_consistent_mass if mass_matrix == "consistent" else element_lumped_mass
     n_full = 2 * mesh.nodes.size
-    rows, cols, kv, mv = [], [], [], []
-    for e, (L, ei, m) in enumerate(
-        zip(mesh.lengths, mesh.flexural_stiffness, mesh.mass_per_length, strict=True)
-    ):
-        dofs = 2 * e + np.arange(4)
-        rows.append(np.repeat(dofs, 4))
-        cols.append(np.tile(dofs, 4))
-        kv.append(element_stiffness(ei, L).ravel())
-        mv.append(element_mass(m, L).ravel())
+    ke = np.stack([element_stiffness(ei, L) for ei, L in zip(mesh.flexural_stiffness, mesh.lengths, strict=True)])
+    me = np.stack([element_mass(m, L) for m, L in zip(mesh.mass_per_length, mesh.lengths, strict=True)])
+    dofs = 2 * np.arange(mesh.n_elements)[:, None] + np.arange(4)[None, :]
+    rows = [np.repeat(dofs, 4, axis=1).ravel()]
+    cols = [np.tile(dofs, (1, 4)).ravel()]
+    kv, mv = [ke.ravel()], [me.ravel()]
     for p in mesh.model.point_masses:
         d = 2 * mesh.node_index(p.x)
         rows.append(np.array([d]))

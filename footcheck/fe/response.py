@@ -71,7 +71,7 @@ LOAD_CASES = ("stationary", "moving")
 #: Default half-cosine ramp duration (s) for ``startup="ramp"``.
 DEFAULT_RAMP_TIME = 1.0
 #: Output samples per period of the highest frequency for the closed-form record.
-SAMPLES_PER_PERIOD = 40
+SAMPLES_PER_PERIOD = 12
 #: Default bound on the first-order-hold force-interpolation error (relative).
 FOH_TOLERANCE = 1e-4
 #: Free-vibration record after the moving walker leaves, in fundamental periods.
@@ -261,6 +261,37 @@ def _setup(
     return _Setup(system, basis, _damping_array(damping, basis.n_modes), points)
 
 
+def parabolic_vertex(y0: np.ndarray, y1: np.ndarray, y2: np.ndarray) -> np.ndarray:
+    """Height of the parabola through three equally spaced samples at its vertex.
+
+    ``y1 + (y2 - y0)^2 / (8 (2 y1 - y0 - y2))``; used only to rank candidate peaks.
+    """
+    curv = 2.0 * y1 - y0 - y2
+    return y1 + (y2 - y0) ** 2 / (8.0 * np.where(curv > 0, curv, np.inf))
+
+
+def _refined_peak(
+    fun: Callable[[np.ndarray], np.ndarray], t: np.ndarray, y: np.ndarray, n_refine: int = 6
+) -> tuple[float, float]:
+    """Peak of ``|fun|`` from samples ``y = fun(t)``: local maxima of ``|y|`` ranked by their
+    parabolic vertex (so that, among many near-equal crests, the sampling phase does not
+    decide), then the best ``n_refine`` refined on ``fun`` by
+    :func:`footcheck.dynamics.sdof.peak_abs` over each three-sample bracket.
+    """
+    a = np.abs(y)
+    k = np.argmax(a)
+    best = (float(a[k]), float(t[k]))
+    inner = np.flatnonzero((a[1:-1] >= a[:-2]) & (a[1:-1] >= a[2:])) + 1
+    if inner.size == 0:
+        return best
+    rank = parabolic_vertex(a[inner - 1], a[inner], a[inner + 1])
+    for i in inner[np.argsort(rank)[::-1][:n_refine]]:
+        cand = peak_abs(fun, t[i - 1 : i + 2], n_refine=1)
+        if cand[0] > best[0]:
+            best = cand
+    return best
+
+
 def _result(case: str, s: _Setup, time: np.ndarray, acc_fun, grid_acc, **kw) -> MdfResult:
     """Peaks per point (refined on ``acc_fun`` if given), then the result object."""
     peaks, whens = [], []
@@ -269,7 +300,7 @@ def _result(case: str, s: _Setup, time: np.ndarray, acc_fun, grid_acc, **kw) -> 
             k = int(np.argmax(np.abs(grid_acc[j])))
             pk, tk = float(abs(grid_acc[j, k])), float(time[k])
         else:
-            pk, tk = peak_abs(lambda t, j=j: acc_fun(t)[j], time, n_refine=8)
+            pk, tk = _refined_peak(lambda t, j=j: acc_fun(t)[j], time, grid_acc[j])
         peaks.append(pk)
         whens.append(tk)
     j = int(np.argmax(peaks))
