@@ -10,8 +10,9 @@ import math
 from dataclasses import dataclass
 
 from footcheck.criteria.limits import CRITERIA, Criterion, user_limit
+from footcheck.fe.beam import BeamModel, DistributedMass, PointMass, Segment, Span
 from footcheck.loads.walking import Harmonic, SpeedTable, WalkingLoad
-from footcheck.spec.models import Spec, UserCriterion
+from footcheck.spec.models import BridgeSpec, Spec, UserCriterion
 
 #: The modelling choices that reproduce the paper's Tables 7 and 8 (docs/modelling-choices.md).
 PRESETS: dict[str, dict[str, object]] = {
@@ -28,17 +29,51 @@ PRESETS: dict[str, dict[str, object]] = {
 
 @dataclass(frozen=True)
 class Bridge:
-    """A simply supported single span with uniform section (SI units)."""
+    """The structure (a :class:`~footcheck.fe.beam.BeamModel`) and its damping."""
 
-    span: float  # m
-    flexural_stiffness: float  # N m^2
-    mass: float  # kg/m
-    damping: float  # ratio
+    beam: BeamModel
+    damping: float  # ratio, every mode
+    mode_damping: tuple[float, ...] = ()  # modes 1, 2, ...; later modes take `damping`
+
+    @classmethod
+    def simple_span(cls, span: float, flexural_stiffness: float, mass: float,
+                    damping: float) -> Bridge:
+        """A uniform simply supported single span (the paper's bridges)."""
+        return cls(BeamModel((Span(span, flexural_stiffness, mass),), ("pinned", "roller")),
+                   damping)
+
+    @property
+    def is_simple_span(self) -> bool:
+        """One uniform span, vertically supported at both ends, no added masses."""
+        b = self.beam
+        return (len(b.spans) == 1 and all(s in ("pinned", "roller") for s in b.supports)
+                and not b.segments and not b.distributed_masses and not b.point_masses)
+
+    def _simple(self) -> Span:
+        if not self.is_simple_span:
+            raise ValueError("this bridge is not a uniform simply supported single span")
+        return self.beam.spans[0]
+
+    @property
+    def span(self) -> float:
+        return self._simple().length
+
+    @property
+    def flexural_stiffness(self) -> float:
+        return self._simple().flexural_stiffness
+
+    @property
+    def mass(self) -> float:
+        return self._simple().mass_per_length
 
     @property
     def total_mass(self) -> float:
-        """M = m L (kg), as in the paper's Eq. (3)."""
+        """M = m L (kg) of a simple span, as in the paper's Eq. (3)."""
         return self.mass * self.span
+
+    def damping_of_mode(self, n: int) -> float:
+        """Damping ratio of mode ``n`` (1-based)."""
+        return self.mode_damping[n - 1] if n <= len(self.mode_damping) else self.damping
 
 
 @dataclass(frozen=True)
@@ -75,10 +110,36 @@ def _criterion(ref: str | UserCriterion) -> Criterion:
     return CRITERIA[ref]
 
 
+def _or(a: float | None, b: float | None) -> float:
+    out = a if a is not None else b
+    assert out is not None  # guaranteed by BridgeSpec validation
+    return out
+
+
+def build_bridge(b: BridgeSpec) -> Bridge:
+    """The beam model of a validated bridge spec (span values fall back on the bridge's)."""
+    spans = tuple(Span(s.length, _or(s.flexural_stiffness, b.flexural_stiffness),
+                       _or(s.mass, b.mass)) for s in b.span_list())
+    ends = [0.0]
+    for s in spans:
+        ends.append(ends[-1] + s.length)
+
+    def at(x: float) -> Span:
+        k = max(0, min(len(spans) - 1, sum(e <= x for e in ends[1:-1])))
+        return spans[k]
+
+    segments = tuple(Segment(g.start, g.end, _or(g.flexural_stiffness, at(g.start).flexural_stiffness),
+                             _or(g.mass, at(g.start).mass_per_length)) for g in b.segments)
+    added = tuple(DistributedMass(a.start, ends[-1] if a.end is None else a.end, a.mass)
+                  for a in b.added_masses)
+    points = tuple(PointMass(p.at, p.mass) for p in b.point_masses)
+    beam = BeamModel(spans, tuple(b.support_list()), segments, added, points)
+    return Bridge(beam, b.damping, tuple(b.mode_damping or ()))
+
+
 def build_problem(spec: Spec) -> Problem:
     """Turn a validated :class:`Spec` into a :class:`Problem` (SI, choices resolved)."""
-    b = spec.bridge
-    bridge = Bridge(b.span, b.flexural_stiffness, b.mass, b.damping)
+    bridge = build_bridge(spec.bridge)
     p = spec.pedestrian
     harmonics = tuple(
         Harmonic(h.order or k + 1, h.dlf, h.phase) for k, h in enumerate(p.harmonics)

@@ -79,29 +79,124 @@ class Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
-class BridgeSpec(Strict):
-    """The structure: a simply supported single span (more layouts come with the MDF model)."""
+class _Section(Strict):
+    """Flexural stiffness (E and I, or EI) and mass per unit length; each optional here."""
 
-    span: Length = Field(description="span length L")
     E: Modulus | None = Field(None, description="Young's modulus (with I)")
     I: SecondMoment | None = Field(None, description="second moment of area (with E)")  # noqa: E741
     EI: FlexuralStiffness | None = Field(None, description="flexural stiffness, instead of E and I")
-    mass: MassPerLength = Field(description="mass per unit length m")
-    damping: DampingRatio = Field(description="damping ratio, e.g. 1 %")
+    mass: MassPerLength | None = Field(None, description="mass per unit length m")
 
     @model_validator(mode="after")
-    def _stiffness_given_once(self) -> BridgeSpec:
-        has_ei = self.EI is not None
-        has_parts = self.E is not None or self.I is not None
-        if has_ei and has_parts:
+    def _stiffness_given_once(self):
+        if self.EI is not None and (self.E is not None or self.I is not None):
             raise ValueError("give either EI or both E and I, not both")
-        if not has_ei and (self.E is None or self.I is None):
-            raise ValueError("flexural stiffness missing: give E and I, or EI")
+        if (self.E is None) != (self.I is None):
+            raise ValueError("E and I go together: give both, or give EI")
         return self
 
     @property
-    def flexural_stiffness(self) -> float:
-        return self.EI if self.EI is not None else self.E * self.I  # type: ignore[operator]
+    def flexural_stiffness(self) -> float | None:
+        if self.EI is not None:
+            return self.EI
+        return self.E * self.I if self.E is not None and self.I is not None else None
+
+
+class SpanSpec(_Section):
+    """One span; section values not given here come from the bridge."""
+
+    length: Length
+
+
+class SegmentSpec(_Section):
+    """A stretch ``start <= x <= end`` (from the left end) with its own section."""
+
+    start: Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]
+    end: Length
+
+
+class AddedMassSpec(Strict):
+    """Non-structural mass per unit length (surfacing, parapets) over ``start..end``."""
+
+    name: str = ""
+    start: Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)] = 0.0
+    end: Length | None = None  # default: the bridge end
+    mass: MassPerLength
+
+
+class PointMassSpec(Strict):
+    name: str = ""
+    at: Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]
+    mass: Annotated[float, _quantity(u.MASS), Pos]
+
+
+Support = Literal["pinned", "roller", "fixed", "free"]
+
+
+class BridgeSpec(_Section):
+    """The structure: spans in a row on supports (a simply supported single span by default).
+
+    ``span: 30 m`` is shorthand for ``spans: [30 m]``. Section values (E, I or EI, mass)
+    given here apply to every span unless a span or a segment overrides them.
+    """
+
+    span: Length | None = Field(None, description="single span length L (or give spans)")
+    spans: list[Length | SpanSpec] | None = Field(None, min_length=1)
+    supports: list[Support] | None = Field(
+        None, description="one per span end; default pinned then rollers")
+    segments: list[SegmentSpec] = Field(default_factory=list)
+    added_masses: list[AddedMassSpec] = Field(default_factory=list)
+    point_masses: list[PointMassSpec] = Field(default_factory=list)
+    damping: DampingRatio = Field(description="damping ratio of every mode, e.g. 1 %")
+    mode_damping: list[DampingRatio] | None = Field(
+        None, description="damping ratio per mode from mode 1 (MDF); later modes take `damping`")
+
+    @model_validator(mode="after")
+    def _layout(self) -> BridgeSpec:
+        if (self.span is None) == (self.spans is None):
+            raise ValueError("give the span length as `span` or the list `spans` (one of them)")
+        spans = self.span_list()
+        for k, sp in enumerate(spans):
+            ei = sp.flexural_stiffness if sp.flexural_stiffness is not None else self.flexural_stiffness
+            m = sp.mass if sp.mass is not None else self.mass
+            where = f"span {k + 1}" if len(spans) > 1 else "the span"
+            if ei is None:
+                raise ValueError(f"flexural stiffness missing for {where}: give E and I, or EI")
+            if m is None:
+                raise ValueError(f"mass per unit length missing for {where}: give mass")
+        if self.supports is not None:
+            n = len(spans) + 1
+            if len(self.supports) != n:
+                raise ValueError(f"{len(spans)} span(s) need {n} supports (one at each span end), "
+                                 f"got {len(self.supports)}")
+            if any(sup == "free" for sup in self.supports[1:-1]):
+                raise ValueError("a 'free' end can only be the first or last support")
+            vertical = sum(sup != "free" for sup in self.supports)
+            if "fixed" not in self.supports and vertical < 2:
+                raise ValueError(f"supports {self.supports} form a mechanism: give a 'fixed' "
+                                 "support or at least two 'pinned'/'roller' supports")
+        total = sum(sp.length for sp in spans)
+        for g in self.segments:
+            if not g.start < g.end <= total * (1 + 1e-12):
+                raise ValueError(f"segment [{g.start:g}, {g.end:g}] m must lie within the bridge "
+                                 f"(0 to {total:g} m) with start < end")
+        for a in self.added_masses:
+            end = total if a.end is None else a.end
+            if not a.start < end <= total * (1 + 1e-12):
+                raise ValueError(f"added mass [{a.start:g}, {end:g}] m must lie within the bridge")
+        for pm in self.point_masses:
+            if pm.at > total * (1 + 1e-12):
+                raise ValueError(f"point mass at {pm.at:g} m lies beyond the bridge end {total:g} m")
+        return self
+
+    def span_list(self) -> list[SpanSpec]:
+        """The spans as :class:`SpanSpec` objects (``span:`` shorthand expanded)."""
+        raw = [self.span] if self.spans is None else self.spans
+        return [sp if isinstance(sp, SpanSpec) else SpanSpec(length=sp) for sp in raw]
+
+    def support_list(self) -> list[str]:
+        n = len(self.span_list())
+        return list(self.supports) if self.supports is not None else ["pinned"] + ["roller"] * n
 
 
 class HarmonicSpec(Strict):

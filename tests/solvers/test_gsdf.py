@@ -11,7 +11,7 @@ from footcheck.loads.walking import murray_table2, murray_table3
 from footcheck.solvers.gsdf import GsdfSolver, generalised_mass, generalised_stiffness
 
 # the paper's 30 m bridge (Table 4)
-BRIDGE = Bridge(span=30.0, flexural_stiffness=2.05e11 * 0.02524986, mass=1103.0, damping=0.01)
+BRIDGE = Bridge.simple_span(30.0, 2.05e11 * 0.02524986, 1103.0, 0.01)
 
 
 def problem(load=None, **choices) -> Problem:

@@ -1,0 +1,65 @@
+"""Spec models: layouts, defaults and the located error lines."""
+
+import pytest
+
+from footcheck.problem import build_problem
+from footcheck.spec import SpecError, load_spec
+
+BASE = """\
+name: t
+bridge:
+{bridge}
+methods: [allen-murray]
+"""
+
+
+def spec(bridge: str):
+    return load_spec(BASE.format(bridge=bridge), "t.yaml")
+
+
+def errors(bridge: str) -> list[str]:
+    with pytest.raises(SpecError) as exc:
+        spec(bridge)
+    return [str(p) for p in exc.value.problems]
+
+
+def test_single_span_shorthand_defaults():
+    s = spec("  span: 30 m\n  EI: 5e9\n  mass: 1 t/m\n  damping: 1 %")
+    p = build_problem(s)
+    assert p.bridge.is_simple_span and p.bridge.span == 30 and p.bridge.mass == 1000
+    assert p.bridge.beam.supports == ("pinned", "roller")
+    assert p.load.weight == 700 and [h.dlf for h in p.load.harmonics] == [0.5, 0.2, 0.1, 0.05]
+
+
+def test_continuous_spans_with_overrides():
+    s = spec("  spans: [20 m, {length: 30 m, mass: 1.2 t/m}]\n  E: 205 GPa\n  I: 0.02 m^4\n"
+             "  mass: 1 t/m\n  damping: 1 %\n  supports: [pinned, roller, roller]\n"
+             "  point_masses: [{at: 35 m, mass: 500 kg}]\n"
+             "  added_masses: [{name: surfacing, mass: 0.1 t/m}]")
+    b = build_problem(s).bridge
+    assert not b.is_simple_span
+    assert [sp.length for sp in b.beam.spans] == [20, 30]
+    assert [sp.mass_per_length for sp in b.beam.spans] == [1000, 1200]
+    assert b.beam.distributed_masses[0].x_end == 50
+
+
+@pytest.mark.parametrize(
+    ("bridge", "where", "text"),
+    [
+        ("  span: 30 m\n  spans: [30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01",
+         "t.yaml:2:1: error: bridge:", "one of them"),
+        ("  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
+         "  supports: [pinned, roller]", "bridge:", "need 3 supports"),
+        ("  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
+         "  supports: [free, free, fixed]", "bridge:", "first or last"),
+        ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [roller, free]",
+         "bridge:", "mechanism"),
+        ("  span: 30 m\n  E: 205 GPa\n  mass: 1000\n  damping: 0.01", "bridge:", "E and I go"),
+        ("  span: 30 m\n  mass: 1000\n  damping: 0.01", "bridge:", "stiffness missing"),
+        ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [pinned, hinge]",
+         "t.yaml:7:22: error: bridge.supports.1:", "Input should be"),
+    ],
+)
+def test_layout_errors(bridge, where, text):
+    (line,) = errors(bridge)
+    assert where in line and text in line
