@@ -1,0 +1,17 @@
+# expect: 11:11 pedestrian.weight finite
+# a NaN weight
+name: Paper footbridge, 30 m span
+bridge:
+  span: 30 m
+  E: 2.05e5 MPa
+  I: 0.02524986 m^4
+  mass: 1.103 t/m
+  damping: 1 %
+pedestrian:
+  weight: .nan
+load_cases: [stationary]
+methods: [allen-murray]
+analysis:
+  preset: paper
+criteria:
+  - en1990
