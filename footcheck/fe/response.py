@@ -214,7 +214,7 @@ class _Setup:
 
 def _damping_array(damping: float | Sequence[float], n: int) -> np.ndarray:
     z = np.atleast_1d(np.asarray(damping, dtype=float))
-    if z.size == 1:
+    if np.ndim(damping) == 0:
         z = np.full(n, float(z[0]))
     elif z.size < n:
         raise ValueError(f"{n} modes are used but only {z.size} damping ratios were given")

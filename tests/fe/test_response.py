@@ -1,0 +1,249 @@
+"""MDF response (footcheck.fe.response): closed forms, integrator bounds, start-up, convergence.
+
+References: Clough & Penzien, Dynamics of Structures, 2nd ed., Ch. 12 (modal
+superposition); Chopra, Dynamics of Structures, Sections 3.2 (resonance build-up) and
+5.4 (Newmark accuracy); paper Table 5 (GSDF moving load F(t) sin(pi t / t_d)).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.fe.beam import BeamModel, PointMass
+from footcheck.fe.response import (
+    ConvergenceError,
+    converge_mesh,
+    foh_time_step,
+    half_cosine_ramp,
+    mdf_response,
+    moving_response,
+    newmark_response,
+    stationary_response,
+    steady_state_duration,
+)
+from footcheck.loads.walking import Harmonic, WalkingLoad, murray_table2, murray_table3
+
+EI, M, L = 2.05e11 * 0.003734776, 829.0, 15.0  # paper's 15 m bridge (Table 4)
+ZETA = 0.01
+BRIDGE = BeamModel.uniform(L, EI, M)
+LOAD = murray_table2()
+
+
+def f1_exact() -> float:
+    """Simply supported f1 = pi/(2L^2) sqrt(EI/m) (Hz)."""
+    return math.pi / (2 * L**2) * math.sqrt(EI / M)
+
+
+# ------------------------------------------------------------------ small formulas
+
+
+def test_small_formulas():
+    # ln(1000)/(zeta omega); h = sqrt(12 tol)/Omega; ramp r(0)=0, r(T/2)=1/2, r(T)=1.
+    assert steady_state_duration(0.01, 10.0) == pytest.approx(math.log(1000) / 0.1)
+    assert foh_time_step(50.0, 1e-4) == pytest.approx(math.sqrt(12e-4) / 50.0)
+    assert np.allclose(half_cosine_ramp(np.array([0.0, 0.5, 1.0, 3.0]), 1.0), [0, 0.5, 1, 1])
+
+
+# ------------------------------------------------------------------ stationary
+
+
+def test_resonant_single_harmonic_reaches_steady_state_amplitude():
+    # One harmonic A cos(omega_1 t) at mid-span, in resonance with mode 1. Steady-state
+    # modal acceleration amplitude phi(x_p) A / (2 zeta) (unit modal mass), so
+    # a(L/2) = phi(L/2)^2 A / (2 zeta) = A / (2 zeta m_bar) = A / (zeta m L) with
+    # m_bar = mL/2 (Chopra Eq. 3.2.x: amplification 1/(2 zeta) at resonance). From rest
+    # the envelope is 1 - exp(-zeta omega t); at the default duration it is 0.999:
+    # tolerance 0.2 % (measured -0.07 %).
+    a = 0.5 * 700.0
+    one = WalkingLoad(700.0, (Harmonic(1, 0.5, 0.0),), (1.6, 2.2))
+    fe_f1 = stationary_response(BRIDGE, one, 1.0, elements_per_span=32).frequencies[0]
+    r = stationary_response(BRIDGE, one, fe_f1, elements_per_span=32)
+    assert r.n_modes == 1
+    assert r.peak_acceleration == pytest.approx(a / (ZETA * M * L), rel=2e-3)
+    assert r.integrator == "closed-form"
+    # build-up: one period in, the response is far below the steady state
+    assert np.max(np.abs(r.acceleration[0, r.time < 1 / fe_f1])) < 0.1 * r.peak_acceleration
+
+
+def test_stationary_matches_gsdf_closed_form_at_midspan():
+    # With only mode 1 the MDF is exactly the GSDF of the FE mode: m_bar = 1/phi_1(L/2)^2,
+    # omega_1 from the FE. Both use the same exact closed form, so the peaks agree to the
+    # peak-search tolerance (1e-9 s in time -> ~1e-8 relative): tolerance 1e-6.
+    r = stationary_response(BRIDGE, LOAD, 2.2, elements_per_span=32, n_modes=1)
+    from footcheck.fe.beam import assemble, mesh_beam
+    from footcheck.fe.modal import modal_analysis
+
+    b = modal_analysis(assemble(mesh_beam(BRIDGE, elements_per_span=32, extra_nodes=[L / 2])),
+                       n_modes=1)
+    m_bar = 1.0 / b.shape_at(L / 2)[0, 0] ** 2
+    amp, omg, phs = LOAD.components(2.2)
+    cf = ClosedFormResponse(Oscillator(m_bar, b.omega[0], ZETA), HarmonicForce(amp, omg, phs))
+    expected, _ = peak_abs(cf.acceleration, np.linspace(0, r.time[-1], 40001))
+    assert r.peak_acceleration == pytest.approx(expected, rel=1e-6)
+
+
+def test_off_centre_response_and_two_points():
+    # Symmetry: walker at x and response at L - x equals walker at L - x and response
+    # at x (Maxwell-Betti reciprocity for the modal sum phi_n(x_p) phi_n(x_r)); exact.
+    a = stationary_response(BRIDGE, LOAD, 2.0, position=4.0, response_points=[11.0, 7.5],
+                            duration=5.0)
+    b = stationary_response(BRIDGE, LOAD, 2.0, position=11.0, response_points=[4.0, 7.5],
+                            duration=5.0)
+    assert a.peaks[0] == pytest.approx(b.peaks[0], rel=1e-9)
+    assert a.peak_acceleration == max(a.peaks)
+    assert a.acceleration.shape == (2, a.time.size)
+
+
+# ---------------------------------------------------------------------- moving
+
+
+@pytest.mark.parametrize("tol", [1e-4, 1e-2])
+def test_moving_foh_within_stated_bound_of_exact_gsdf(tol):
+    # Simply supported span, mode 1 only: p_1(t) = phi_1(v t) F(t) with
+    # phi_1 = sin(pi x / L)/sqrt(m_bar) -> the paper's Table 5 moving GSDF load
+    # F(t) sin(pi t / t_d), t_d = L/v, which ClosedFormResponse integrates exactly via
+    # HarmonicForce.sine_modulated. The FOH integrator's peak error is bounded by
+    # foh_tolerance (Omega_max h)^2/12 (measured 0.58 tol); mode-shape error 1e-5.
+    fs = 2.2
+    r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=32,
+                        free_vibration_time=0.0, foh_tolerance=tol)
+    v = murray_table3()(fs)
+    t_d = L / v
+    m_bar = M * L / 2
+    amp, omg, phs = LOAD.components(fs)
+    cf = ClosedFormResponse(
+        Oscillator(m_bar, 2 * math.pi * r.frequencies[0], ZETA),
+        HarmonicForce(amp, omg, phs).sine_modulated(math.pi / t_d),
+    )
+    expected, when = peak_abs(cf.acceleration, np.linspace(0, t_d, 20001))
+    assert r.integrator == "foh-exact"
+    assert r.speed == pytest.approx(v)
+    assert r.peak_acceleration == pytest.approx(expected, rel=tol + 2e-5)
+    assert abs(r.peak_acceleration / expected - 1) > 1e-3 * tol  # the bound is not vacuous
+    assert r.time_of_peak == pytest.approx(when, abs=0.5)
+
+
+def test_moving_load_uses_consistent_loads_not_nodal_snapping():
+    # Coarse mesh (4 elements, nodes every 3.75 m), mode 1 only. With consistent nodal
+    # loads p_1(t) = phi_1(v t) F(t), phi_1 the Hermite cubic in each element, which is
+    # within ~1e-3 of the sine, so the peak matches the exact GSDF (same omega_1 as the FE,
+    # m_bar = mL/2) within 0.2 % (measured 0.05 %). Snapping the load to the nearest node
+    # makes p_1 piecewise constant in x; measured that way the peak is 0.7 % low, outside
+    # the tolerance.
+    fs = 2.2
+    r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=4,
+                        free_vibration_time=0.0)
+    assert r.n_elements == 4
+    t_d = L / murray_table3()(fs)
+    amp, omg, phs = LOAD.components(fs)
+    cf = ClosedFormResponse(
+        Oscillator(M * L / 2, 2 * math.pi * r.frequencies[0], ZETA),
+        HarmonicForce(amp, omg, phs).sine_modulated(math.pi / t_d),
+    )
+    expected, _ = peak_abs(cf.acceleration, np.linspace(0, t_d, 20001))
+    assert r.peak_acceleration == pytest.approx(expected, rel=2e-3)
+
+
+# ------------------------------------------------------------------- start-up
+
+
+OFF_RESONANCE = 1.6  # Hz: harmonics 1.6 ... 6.4 Hz, all off f1 = 6.71 Hz -> start-up visible
+
+
+@pytest.mark.parametrize("startup", ["cutoff", "ramp"])
+def test_startup_treatment_makes_peak_mesh_independent(startup):
+    # Eq. 1 starts with F(0) = 0.5 P. With the cut-off (or the ramp) the peak must not
+    # change by more than 0.1 % between 8, 16, 32 and 64 elements.
+    peaks = [
+        stationary_response(BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=8.0,
+                            startup=startup).peak_acceleration
+        for n in (8, 16, 32, 64)
+    ]
+    assert np.ptp(peaks) <= 1e-3 * peaks[-1]
+
+
+def test_without_startup_treatment_peak_grows_with_mesh():
+    # All modes and a jump: each mode adds phi_n(x_p) phi_n(x_r) F(0) (= 2 F(0)/(mL) for
+    # odd modes at mid-span) to the initial acceleration, so more elements -> larger peak.
+    # This is why the treatment exists; the difference is far above 0.1 %.
+    peaks = [
+        stationary_response(BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=0.5,
+                            startup="none").peak_acceleration
+        for n in (4, 8)
+    ]
+    treated = stationary_response(BRIDGE, LOAD, OFF_RESONANCE, duration=0.5).peak_acceleration
+    assert peaks[1] > 1.2 * peaks[0]
+    assert peaks[0] > 1.2 * treated
+
+
+# -------------------------------------------------------------------- Newmark
+
+
+def test_newmark_full_system_converges_to_modal_stationary():
+    # Same problem (load projected on the kept modes); average-acceleration Newmark has
+    # period error (omega h)^2/12 -> the peak error must fall ~4x per halving of dt and
+    # reach < 0.1 % at h = 5e-4 s (measured 0.06 %).
+    ref = stationary_response(BRIDGE, LOAD, 2.2, duration=3.0, elements_per_span=8)
+    errs = []
+    for dt in (4e-3, 2e-3, 1e-3, 5e-4):
+        nm = newmark_response(BRIDGE, LOAD, 2.2, dt=dt, duration=3.0, elements_per_span=8)
+        errs.append(abs(nm.peak_acceleration / ref.peak_acceleration - 1))
+    assert all(a > 2.5 * b for a, b in zip(errs[:-1], errs[1:]))
+    assert errs[-1] < 1e-3
+    assert nm.integrator == "newmark"
+
+
+def test_newmark_full_system_all_modes_moving_ramped():
+    # Full system with every mode (n_modes = all, so no projection), modal damping matrix,
+    # ramped load, moving walker, response at quarter span where modes 1 and 2 both act.
+    # The modal solution uses the same modes; Newmark converges to it: < 0.2 % at 5e-4 s.
+    bridge = BeamModel.uniform(L, EI, M, point_masses=(PointMass(5.0, 500.0),))
+    kw = dict(response_points=[L / 4], elements_per_span=4, startup="ramp", n_modes=6,
+              speed=4.0, free_vibration_time=0.5)
+    ref = moving_response(bridge, LOAD, 2.0, **kw)
+    errs = [
+        abs(newmark_response(bridge, LOAD, 2.0, case="moving", dt=dt, **kw).peak_acceleration
+            / ref.peak_acceleration - 1)
+        for dt in (2e-3, 5e-4)
+    ]
+    assert errs[1] < errs[0]
+    assert errs[1] < 2e-3
+
+
+# ----------------------------------------------------------------- convergence
+
+
+def test_convergence_loop_doubles_until_tolerance():
+    r = mdf_response(BRIDGE, LOAD, 2.2, "stationary")
+    ns = [n for n, _ in r.convergence]
+    assert ns == [4 * 2**k for k in range(len(ns))]
+    (_, a), (_, b) = r.convergence[-2:]
+    assert abs(b - a) <= 1e-3 * b
+    assert r.elements_per_span == ns[-1]
+    assert r.n_elements >= ns[-1]
+    assert r.startup == "cutoff"
+
+
+def test_convergence_failure_is_loud():
+    with pytest.raises(ConvergenceError, match="not converged"):
+        converge_mesh(
+            lambda n: stationary_response(BRIDGE, LOAD, 2.2, elements_per_span=n, duration=2.0),
+            start=4, max_elements_per_span=4,
+        )
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: stationary_response(BRIDGE, LOAD, 2.0, startup="soft"), "valid"),
+        (lambda: mdf_response(BRIDGE, LOAD, 2.0, "running"), "valid"),
+        (lambda: stationary_response(BRIDGE, LOAD, 2.0, damping=[0.01], n_modes=3), "damping"),
+        (lambda: newmark_response(BRIDGE, LOAD, 2.0, dt=0.0), "dt"),
+        (lambda: mdf_response(BRIDGE, LOAD, 2.0, "moving", elements_per_span=8), "loop"),
+    ],
+)
+def test_bad_options_raise(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
