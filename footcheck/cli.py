@@ -155,5 +155,23 @@ def _root(
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point: usage errors become one line on stderr and exit 2."""
+    try:
+        code = app(standalone_mode=False)
+    except typer.Exit as exc:
+        sys.exit(exc.exit_code)
+    except typer.Abort:
+        _err("footcheck: aborted")
+        sys.exit(EXIT_INPUT)
+    except Exception as exc:  # typer's (vendored click's) UsageError, duck-typed
+        if not callable(getattr(exc, "format_message", None)):
+            raise
+        ctx = getattr(exc, "ctx", None)
+        message = exc.format_message().replace("Value error, ", "")
+        if not message and ctx is not None:  # bare `footcheck`: show the help
+            _err(ctx.get_help())
+            sys.exit(EXIT_INPUT)
+        hint = f" (see '{ctx.command_path} --help')" if ctx is not None else ""
+        _err(f"footcheck: error: {message}{hint}")
+        sys.exit(EXIT_INPUT)
+    sys.exit(code if isinstance(code, int) else EXIT_PASS)

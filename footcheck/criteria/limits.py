@@ -54,7 +54,8 @@ class Criterion:
     @property
     def source(self) -> str:
         tail = "" if self.status == "checked" else f" [{self.status}: not checked against the document]"
-        return f"{self.document}, {self.clause}{tail}"
+        where = f"{self.document}, {self.clause}" if self.clause else self.document
+        return where + tail
 
     def applies(self, f1: float) -> bool:
         return True if self.screening is None else bool(self.screening(f1))
@@ -135,5 +136,5 @@ CRITERIA: dict[str, Criterion] = _build()
 
 def user_limit(name: str, limit: float, source: str = "") -> Criterion:
     """A criterion with a constant user-given limit (m/s^2)."""
-    return Criterion(name, source or "user-given limit", "project specification", "checked",
-                     _const(limit), f"{limit:g} m/s^2")
+    return Criterion(name, source or "user-given limit", "", "checked", _const(limit),
+                     f"{limit:g} m/s^2")

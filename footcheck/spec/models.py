@@ -286,7 +286,11 @@ def _known_method(name: str) -> str:
     from footcheck.solvers.registry import SOLVERS
 
     if name not in SOLVERS:
-        raise ValueError(f"unknown method {name!r}; valid methods: {', '.join(SOLVERS)}")
+        import difflib
+
+        near = difflib.get_close_matches(name, list(SOLVERS), n=1)
+        hint = f"did you mean {near[0]!r}? " if near else ""
+        raise ValueError(f"unknown method {name!r}; {hint}valid methods: {', '.join(SOLVERS)}")
     return name
 
 

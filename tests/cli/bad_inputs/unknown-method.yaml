@@ -1,4 +1,4 @@
-# expect: 13:11 methods.0 unknown method 'allen-muray'; valid methods: gsdf, allen-murray
+# expect: 13:11 methods.0 unknown method 'allen-muray'; did you mean 'allen-murray'? valid methods:
 # a misspelt method
 name: Paper footbridge, 30 m span
 bridge:
