@@ -18,16 +18,14 @@ def analyse(problem: Problem, file: str = "") -> BridgeReport:
     results, skipped = [], []
     for name in problem.methods:
         solver = get_solver(name)
+        cases = [c for c in problem.load_cases if c in solver.load_cases]
+        if not cases:  # e.g. Allen-Murray with only the moving case asked for: its own case
+            cases = [solver.load_cases[0]]
         for case in problem.load_cases:
-            if case not in solver.load_cases:
-                skipped.append(Skipped(name, case, f"{solver.title} treats only "
-                                       f"{', '.join(solver.load_cases)} load cases"))
-                continue
-            results.append(solver.solve(problem, case))
-        if not any(r.method == name for r in results) and "stationary" in solver.load_cases:
-            # e.g. Allen-Murray asked for with only the moving case: give its own case
-            results.append(solver.solve(problem, "stationary"))
-            skipped = [s for s in skipped if s.method != name]
+            if case not in cases:
+                skipped.append(Skipped(name, case, f"{solver.title} treats only the "
+                                       f"{' and '.join(solver.load_cases)} load case"))
+        results.extend(solver.solve(problem, case) for case in cases)
     f1 = next((r.natural_frequency_hz for r in results if r.method in ("mdf", "gsdf")),
               results[0].natural_frequency_hz)
     checks = []
