@@ -15,16 +15,16 @@ Integrators (all start from rest):
 ``closed-form`` (stationary walker)
     ``p_n`` is a sum of harmonics, so each modal equation is solved exactly with
     :class:`footcheck.dynamics.sdof.ClosedFormResponse`; the peak is the sampled maximum
-    refined on the closed form (:func:`footcheck.dynamics.sdof.peak_abs`). No time-step
-    error.
-``foh-exact`` (moving walker)
-    ``p_n`` is sampled at step ``h`` and taken piecewise linear (first-order hold); each
-    modal equation is then integrated exactly (complex modal form, recurrence run by
-    :func:`scipy.signal.lfilter`). Only the force interpolation errs: a force harmonic at
-    ``Omega`` passes with gain ``sinc^2(Omega h / 2) >= 1 - (Omega h)^2 / 12``, so
-    ``h = sqrt(12 tol) / Omega_max`` bounds the error of the resonant response by
-    ``tol`` (default 1e-4). The peak between samples is refined on the exact
-    intra-step solution.
+    refined on the closed form (:func:`refine_peak`). No time-step error.
+``hermite-hold-exact`` (moving walker)
+    ``p_n`` and its exact derivative ``dp_n/dt`` are sampled at step ``h`` and ``p_n``
+    is taken as the cubic Hermite interpolant between samples; each modal equation is
+    then integrated exactly for that force (complex modal form with the
+    exponential-integrator functions ``phi_k``, recurrence run by
+    :func:`scipy.signal.lfilter`). Only the force interpolation errs, by at most
+    ``(Omega h)^4 / 384`` of a harmonic at ``Omega``; ``h = (384 tol)^(1/4) / Omega_max``
+    (:func:`hold_time_step`) bounds it by ``tol`` (default 1e-4). The peak between
+    samples is found on the exact intra-step solution (:func:`refine_peak`).
 ``newmark`` (cross-check)
     Average-acceleration Newmark (gamma = 1/2, beta = 1/4) on the full system
     ``M u'' + C u' + K u = f`` with the modal damping matrix
@@ -60,7 +60,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.signal import lfilter
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator
 from footcheck.fe.beam import BeamModel, FeSystem, assemble, mesh_beam
 from footcheck.fe.modal import ModalBasis, default_cutoff_hz, modal_analysis, solve_modes
 from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time, murray_table3
@@ -72,8 +72,8 @@ LOAD_CASES = ("stationary", "moving")
 DEFAULT_RAMP_TIME = 1.0
 #: Output samples per period of the highest frequency for the closed-form record.
 SAMPLES_PER_PERIOD = 12
-#: Default bound on the first-order-hold force-interpolation error (relative).
-FOH_TOLERANCE = 1e-4
+#: Default bound on the relative force-interpolation error of the moving-load integrator.
+FORCE_TOLERANCE = 1e-4
 #: Free-vibration record after the moving walker leaves, in fundamental periods.
 FREE_VIBRATION_PERIODS = 2.0
 #: Steady-state criterion: transient decayed to 1/STEADY_STATE_RATIO.
@@ -113,7 +113,7 @@ class MdfResult:
     n_elements, elements_per_span, n_modes : int
         Mesh size (``elements_per_span`` is None for a length-controlled mesh) and modes.
     integrator : str
-        ``"closed-form"``, ``"foh-exact"`` or ``"newmark"``.
+        ``"closed-form"``, ``"hermite-hold-exact"`` or ``"newmark"``.
     dt : float
         Integration step (s); for ``closed-form`` the output sampling step.
     startup : str
@@ -161,15 +161,17 @@ def steady_state_duration(zeta: float, omega: float, ratio: float = STEADY_STATE
     return math.log(ratio) / (zeta * omega)
 
 
-def foh_time_step(omega_max: float, tol: float = FOH_TOLERANCE) -> float:
-    """Step ``h = sqrt(12 tol) / Omega_max`` (s) of the first-order-hold integrator.
+def hold_time_step(omega_max: float, tol: float = FORCE_TOLERANCE) -> float:
+    """Step ``h = (384 tol)^(1/4) / Omega_max`` (s) of the cubic-Hermite-hold integrator.
 
-    Linear interpolation passes a harmonic at ``Omega`` with gain
-    ``sinc^2(Omega h/2) = 1 - (Omega h)^2/12 + O(h^4)`` (Fourier transform of the hat
-    function; Franklin, Powell & Workman, *Digital Control of Dynamic Systems*, 3rd ed.,
-    Section 6.3.2), so the relative error on that harmonic's response is <= ``tol``.
+    Cubic Hermite interpolation of ``f`` errs by at most ``max|f^(4)| h^4 / 384`` (error
+    term ``f^(4)(xi) / 4! s^2 (h - s)^2``, largest at ``s = h/2``; Burden & Faires,
+    *Numerical Analysis*, Theorem 3.9), i.e. by ``(Omega h)^4 / 384`` of the amplitude
+    of a harmonic at ``Omega``. With this ``h`` that relative error is ``tol`` at
+    ``Omega_max`` and smaller for every lower harmonic (tol = 1e-4: ``Omega h = 0.44``,
+    14 samples per period).
     """
-    return math.sqrt(12.0 * tol) / omega_max
+    return (384.0 * tol) ** 0.25 / omega_max
 
 
 def half_cosine_ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
@@ -185,20 +187,27 @@ def default_response_point(model: BeamModel) -> float:
     return float(model.span_ends[i] + 0.5 * lengths[i])
 
 
-def _phi1(z: np.ndarray) -> np.ndarray:
-    """``(e^z - 1) / z`` with its series near 0."""
-    z = np.asarray(z, dtype=complex)
-    small = np.abs(z) < 1e-4
-    zs = np.where(small, 1.0, z)
-    return np.where(small, 1 + z / 2 + z * z / 6, np.expm1(zs) / zs)
+def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
+    """``phi_k(z) = sum_j z^j / (j + k)!`` for k = 1..kmax, shape ``z.shape + (kmax,)``.
 
-
-def _phi2(z: np.ndarray) -> np.ndarray:
-    """``(e^z - 1 - z) / z^2`` with its series near 0."""
+    The exponential-integrator functions (Hochbruck & Ostermann, Acta Numerica 19, 2010,
+    Section 2.1): ``int_0^h exp(lam (h - u)) u^m du = m! h^(m+1) phi_(m+1)(lam h)``.
+    Taylor series (18 terms, truncation < 1e-16) for ``|z| < 1``; the stable recurrence
+    ``phi_k = (phi_(k-1) - 1/(k-1)!) / z`` from ``phi_0 = exp(z)`` otherwise.
+    """
     z = np.asarray(z, dtype=complex)
-    small = np.abs(z) < 1e-3
-    zs = np.where(small, 1.0, z)
-    return np.where(small, 0.5 + z / 6 + z * z / 24 + z**3 / 120, (np.expm1(zs) - zs) / zs**2)
+    out = np.empty(z.shape + (kmax,), dtype=complex)
+    small = np.abs(z) < 1.0
+    zs = np.where(small, z, 0.0)
+    zl = np.where(small, 1.0, z)
+    prev = np.exp(zl)
+    for k in range(1, kmax + 1):
+        ser = np.zeros_like(zs)
+        for j in range(17, -1, -1):
+            ser = ser * zs + 1.0 / math.factorial(j + k)
+        prev = (prev - 1.0 / math.factorial(k - 1)) / zl
+        out[..., k - 1] = np.where(small, ser, prev)
+    return out
 
 
 # ------------------------------------------------------------------ preparation
@@ -270,26 +279,49 @@ def parabolic_vertex(y0: np.ndarray, y1: np.ndarray, y2: np.ndarray) -> np.ndarr
     return y1 + (y2 - y0) ** 2 / (8.0 * np.where(curv > 0, curv, np.inf))
 
 
-def _refined_peak(
-    fun: Callable[[np.ndarray], np.ndarray], t: np.ndarray, y: np.ndarray, n_refine: int = 6
+def refine_peak(
+    fun: Callable[[np.ndarray], np.ndarray],
+    t: np.ndarray,
+    y: np.ndarray,
+    *,
+    n_candidates: int = 8,
+    n_sub: int = 16,
 ) -> tuple[float, float]:
-    """Peak of ``|fun|`` from samples ``y = fun(t)``: local maxima of ``|y|`` ranked by their
-    parabolic vertex (so that, among many near-equal crests, the sampling phase does not
-    decide), then the best ``n_refine`` refined on ``fun`` by
-    :func:`footcheck.dynamics.sdof.peak_abs` over each three-sample bracket.
+    """Peak ``(max |fun|, time)`` from samples ``y = fun(t)`` of an exactly known function.
+
+    The local maxima of ``|y|`` are ranked by their :func:`parabolic_vertex` (so that,
+    among many near-equal crests, the sampling phase does not decide); each of the best
+    ``n_candidates`` brackets ``[t_(k-1), t_(k+1)]`` is resampled at ``n_sub`` steps
+    in one vectorised call, and ``fun`` is evaluated once more at the parabolic vertex of
+    each resampled crest. With the grid at >= 12 samples per period the vertex time is
+    off by ~1e-5 of a period, i.e. the peak by ~1e-9 relative. Every value returned is
+    a value of ``fun`` (never an extrapolation). Same result as
+    :func:`footcheck.dynamics.sdof.peak_abs`, in two calls of ``fun`` instead of ~30 per
+    candidate.
     """
     a = np.abs(y)
-    k = np.argmax(a)
-    best = (float(a[k]), float(t[k]))
+    k = int(np.argmax(a))
+    best_v, best_t = float(a[k]), float(t[k])
     inner = np.flatnonzero((a[1:-1] >= a[:-2]) & (a[1:-1] >= a[2:])) + 1
     if inner.size == 0:
-        return best
+        return best_v, best_t
     rank = parabolic_vertex(a[inner - 1], a[inner], a[inner + 1])
-    for i in inner[np.argsort(rank)[::-1][:n_refine]]:
-        cand = peak_abs(fun, t[i - 1 : i + 2], n_refine=1)
-        if cand[0] > best[0]:
-            best = cand
-    return best
+    cand = inner[np.argsort(rank)[::-1][:n_candidates]]
+    lo, hi = t[cand - 1], t[cand + 1]
+    ts = lo[:, None] + (hi - lo)[:, None] * np.linspace(0.0, 1.0, n_sub + 1)[None, :]
+    vs = np.abs(fun(ts.ravel())).reshape(ts.shape)
+    j = np.clip(np.argmax(vs, axis=1), 1, n_sub - 1)
+    r = np.arange(cand.size)
+    y0, y1, y2 = vs[r, j - 1], vs[r, j], vs[r, j + 1]
+    curv = y0 - 2.0 * y1 + y2
+    shift = np.where(curv < 0, 0.5 * (y0 - y2) / np.where(curv < 0, curv, -1.0), 0.0)
+    tv = ts[r, j] + np.clip(shift, -1.0, 1.0) * (hi - lo) / n_sub
+    vv = np.abs(fun(tv))
+    for vals, times in ((vs.ravel(), ts.ravel()), (vv, tv)):
+        i = int(np.argmax(vals))
+        if vals[i] > best_v:
+            best_v, best_t = float(vals[i]), float(times[i])
+    return best_v, best_t
 
 
 def _result(case: str, s: _Setup, time: np.ndarray, acc_fun, grid_acc, **kw) -> MdfResult:
@@ -300,7 +332,7 @@ def _result(case: str, s: _Setup, time: np.ndarray, acc_fun, grid_acc, **kw) -> 
             k = int(np.argmax(np.abs(grid_acc[j])))
             pk, tk = float(abs(grid_acc[j, k])), float(time[k])
         else:
-            pk, tk = _refined_peak(lambda t, j=j: acc_fun(t)[j], time, grid_acc[j])
+            pk, tk = refine_peak(lambda t, j=j: acc_fun(t)[j], time, grid_acc[j])
         peaks.append(pk)
         whens.append(tk)
     j = int(np.argmax(peaks))
@@ -457,7 +489,7 @@ def stationary_response(
     )
 
 
-# ------------------------------------------------------------ moving: FOH exact
+# ------------------------------------------------- moving: Hermite hold, exact
 
 
 def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable | None) -> float:
@@ -471,60 +503,102 @@ def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable 
     return v
 
 
-def _moving_modal_forces(
+def _walker_modal_loads(
     s: _Setup, load: WalkingLoad, step_frequency: float, speed: float, t: np.ndarray,
-    startup: str, ramp_time: float,
-) -> np.ndarray:
-    """``p_n(t_k) = phi_n(v t_k) F(t_k)`` (N/sqrt(kg)), zero after the walker has left."""
+    startup: str, ramp_time: float, with_derivative: bool = False,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """Modal forces ``p_n(t) = phi_n(v t) F(t) r(t)`` (N/sqrt(kg)), zero once the walker has
+    left, and optionally ``dp_n/dt = (F r)' phi_n + F r v phi_n'`` (left limits)."""
     total = s.system.mesh.model.total_length
     on = t <= crossing_time(total, speed) * (1 + 1e-12)
-    f = load.force(t, step_frequency) * on
+    amp, omg, phs = load.components(step_frequency)
+    arg = np.multiply.outer(t[on], omg) + phs
+    f = np.cos(arg) @ amp
+    df = -np.sin(arg) @ (amp * omg) if with_derivative else None
     if startup == "ramp":
-        f = f * half_cosine_ramp(t, ramp_time)
+        r = half_cosine_ramp(t[on], ramp_time)
+        if with_derivative:
+            dr = np.where(t[on] < ramp_time,
+                          0.5 * np.pi / ramp_time * np.sin(np.pi * t[on] / ramp_time), 0.0)
+            df = df * r + f * dr
+        f = f * r
+    x = np.minimum(speed * t[on], total)
+    phi = s.basis.shape_at(x)
     p = np.zeros((t.size, s.basis.n_modes))
-    p[on] = s.basis.shape_at(np.minimum(speed * t[on], total)) * f[on, None]
-    return p
+    p[on] = phi * f[:, None]
+    if not with_derivative:
+        return p, None
+    d = np.zeros_like(p)
+    d[on] = phi * df[:, None] + s.basis.shape_at(x, derivative=1) * (speed * f)[:, None]
+    return p, d
+
+
+def _hold_coefficients(p0, p1, d0, d1, h):
+    """Cubic-Hermite coefficients ``c_0..c_3`` of ``p(s) = sum c_m s^m`` on ``[0, h]``."""
+    c2 = (3.0 * (p1 - p0) / h - 2.0 * d0 - d1) / h
+    c3 = (2.0 * (p0 - p1) / h + d0 + d1) / h**2
+    return p0, d0, c2, c3
 
 
 @dataclass(frozen=True, eq=False)
-class _FohModal:
-    """Exact response of unit-mass modal oscillators to piecewise-linear forces on a uniform grid."""
+class _HermiteHold:
+    """Exact response of unit-mass modal oscillators to a piecewise-cubic (Hermite) force.
+
+    With ``lam = -zeta omega + i omega_d`` and ``eta' = lam eta + p``, ``eta(0) = 0``, the
+    oscillator ``q'' + 2 zeta omega q' + omega^2 q = p`` has ``q = Im(eta)/omega_d`` and
+    ``q'' = Im(lam^2 eta)/omega_d + p`` (Duhamel, impulse response
+    ``exp(-zeta omega t) sin(omega_d t)/omega_d = Im(exp(lam t))/omega_d``). Over a step,
+    ``eta(t_k + s) = exp(lam s) eta_k + sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``.
+    """
 
     omega: np.ndarray
     zeta: np.ndarray
     h: float
-    p: np.ndarray  # (n_t, n_modes)
-    eta: np.ndarray  # (n_t, n_modes) complex: q = Im(eta)/omega_d
+    p: np.ndarray  # (n_t, n_modes) force samples
+    d_plus: np.ndarray  # right-limit derivative at each sample
+    d_minus: np.ndarray  # left-limit derivative at each sample
+    eta: np.ndarray  # (n_t, n_modes) complex
+
+    @staticmethod
+    def _lam(omega, zeta):
+        return -zeta * omega + 1j * omega * np.sqrt(1.0 - zeta**2)
 
     @classmethod
-    def run(cls, omega: np.ndarray, zeta: np.ndarray, h: float, p: np.ndarray) -> _FohModal:
-        lam = -zeta * omega + 1j * omega * np.sqrt(1 - zeta**2)
+    def run(cls, omega, zeta, h, p, d_plus, d_minus) -> _HermiteHold:
+        lam = cls._lam(omega, zeta)
         eta = np.zeros(p.shape, dtype=complex)
+        fact = np.array([1.0, 1.0, 2.0, 6.0])
         for n in range(omega.size):
             z = lam[n] * h
-            g1 = h * _phi2(z)
-            g0 = h * _phi1(z) - g1
-            u = g0 * p[:-1, n] + g1 * p[1:, n]
+            big = fact * h ** np.arange(1, 5) * phi_functions(z)  # m! h^(m+1) phi_(m+1)
+            # u = sum_m c_m big_m with c from _hold_coefficients, collected per datum
+            a = big[0] - 3 * big[2] / h**2 + 2 * big[3] / h**3
+            b = 3 * big[2] / h**2 - 2 * big[3] / h**3
+            c = big[1] - 2 * big[2] / h + big[3] / h**2
+            e = -big[2] / h + big[3] / h**2
+            u = a * p[:-1, n] + b * p[1:, n] + c * d_plus[:-1, n] + e * d_minus[1:, n]
             eta[1:, n] = lfilter([1.0], [1.0, -np.exp(z)], u)
-        return cls(omega, zeta, h, p, eta)
-
-    @property
-    def lam(self) -> np.ndarray:
-        return -self.zeta * self.omega + 1j * self.omega * np.sqrt(1 - self.zeta**2)
+        return cls(omega, zeta, h, p, d_plus, d_minus, eta)
 
     def modal_acceleration(self, t: np.ndarray | None = None) -> np.ndarray:
         """``q_n''`` (n_t, n_modes) on the grid, or at any times ``t`` (exact intra-step)."""
-        lam = self.lam
+        lam = self._lam(self.omega, self.zeta)
         wd = lam.imag
         if t is None:
             return np.imag(self.eta * lam**2) / wd + self.p
         t = np.asarray(t, dtype=float)
         k = np.clip(np.floor(t / self.h).astype(int), 0, self.p.shape[0] - 2)
         s = np.clip(t - k * self.h, 0.0, self.h)[:, None]
-        p0, p1 = self.p[k], self.p[k + 1]
+        c = _hold_coefficients(self.p[k], self.p[k + 1], self.d_plus[k], self.d_minus[k + 1],
+                               self.h)
         z = lam[None, :] * s
-        eta = np.exp(z) * self.eta[k] + p0 * s * _phi1(z) + (p1 - p0) * (s * s / self.h) * _phi2(z)
-        ps = p0 + (p1 - p0) * s / self.h
+        ph = phi_functions(z)
+        fact = (1.0, 1.0, 2.0, 6.0)
+        eta = np.exp(z) * self.eta[k]
+        ps = np.zeros_like(s * c[0])
+        for m in range(4):
+            eta = eta + c[m] * fact[m] * s ** (m + 1) * ph[..., m]
+            ps = ps + c[m] * s**m
         return np.imag(eta * lam**2) / wd + ps
 
 
@@ -540,7 +614,7 @@ def moving_response(
     startup: str = "cutoff",
     ramp_time: float = DEFAULT_RAMP_TIME,
     free_vibration_time: float | None = None,
-    foh_tolerance: float = FOH_TOLERANCE,
+    force_tolerance: float = FORCE_TOLERANCE,
     elements_per_span: int | None = None,
     max_element_length: float | None = None,
     mass_matrix: str = "consistent",
@@ -549,14 +623,16 @@ def moving_response(
 ) -> MdfResult:
     """Walker crossing the whole bridge at constant speed from x = 0 (load case V2 of the paper).
 
-    Modal forces ``phi_n(v t) F(t)`` (consistent nodal loads of the point load) are
-    integrated by the ``foh-exact`` scheme at ``h = foh_time_step(Omega_max,
-    foh_tolerance)``, ``Omega_max`` = the larger of the highest load harmonic and the
+    Modal forces ``p_n = phi_n(v t) F(t)`` (consistent nodal loads of the point load) and
+    their exact time derivatives are sampled at step ``h`` and integrated by the
+    ``hermite-hold-exact`` scheme (module docstring), ``h <= hold_time_step(Omega_max,
+    force_tolerance)`` with ``Omega_max`` the larger of the highest load harmonic and the
     highest mode kept below the default cut-off (modes above it, used only with
-    ``startup="none"``, are integrated exactly for the sampled force but not resolved
-    in the output). The record runs over the crossing ``t_d = L_tot / v`` plus
-    ``free_vibration_time`` (default :data:`FREE_VIBRATION_PERIODS` fundamental periods)
-    of free vibration, integrated exactly with zero force.
+    ``startup="none"``, are integrated exactly for the interpolated force, not resolved
+    by the output grid). ``h`` is adjusted so that the exit time ``t_d = L_tot / v`` is a
+    grid point. After the exit the record continues with zero force (exact free
+    vibration) for ``free_vibration_time`` (default :data:`FREE_VIBRATION_PERIODS`
+    fundamental periods), so a crest right at the exit is bracketed.
 
     Parameters
     ----------
@@ -565,8 +641,8 @@ def moving_response(
     speed_table : SpeedTable, optional
         Default :func:`footcheck.loads.walking.murray_table3` (paper, Table 3, linear
         interpolation with linear extrapolation).
-    foh_tolerance : float
-        Relative error bound of the force interpolation (see :func:`foh_time_step`).
+    force_tolerance : float
+        Relative bound of the force-interpolation error (see :func:`hold_time_step`).
 
     Other parameters are as for :func:`stationary_response`.
     """
@@ -585,20 +661,24 @@ def moving_response(
     _, omg, _ = load.components(step_frequency)
     w_modes = s.basis.omega[s.basis.omega <= 2 * math.pi * default_cutoff_hz(load)]
     omega_max = max(float(np.max(omg)), float(np.max(w_modes, initial=0.0)))
-    h = foh_time_step(omega_max, foh_tolerance)
-    n_steps = math.ceil((t_d + free_vibration_time) / h)
+    n_cross = math.ceil(t_d / hold_time_step(omega_max, force_tolerance))
+    h = t_d / n_cross
+    n_steps = n_cross + math.ceil(free_vibration_time / h)
     time = np.arange(n_steps + 1) * h
-    p = _moving_modal_forces(s, load, step_frequency, v, time, startup, ramp_time)
-    foh = _FohModal.run(s.basis.omega, s.zeta, h, p)
+    p, d_minus = _walker_modal_loads(s, load, step_frequency, v, time, startup, ramp_time,
+                                     with_derivative=True)
+    d_plus = d_minus.copy()
+    d_plus[n_cross:] = 0.0  # the walker has left: right-limit derivative at t_d is zero
+    hold = _HermiteHold.run(s.basis.omega, s.zeta, h, p, d_plus, d_minus)
     phi_r = s.basis.shape_at(np.array(s.points))
 
     def acc(t: np.ndarray) -> np.ndarray:
-        return phi_r @ foh.modal_acceleration(t).T
+        return phi_r @ hold.modal_acceleration(t).T
 
-    grid = phi_r @ foh.modal_acceleration().T
+    grid = phi_r @ hold.modal_acceleration().T
     return _result(
         "moving", s, time, acc, grid,
-        integrator="foh-exact", dt=h, startup=startup,
+        integrator="hermite-hold-exact", dt=h, startup=startup,
         step_frequency=float(step_frequency), speed=v,
     )
 
@@ -688,7 +768,7 @@ def newmark_response(
             free_vibration_time = FREE_VIBRATION_PERIODS * 2 * math.pi / float(s.basis.omega[0])
         n_steps = math.ceil((t_d + free_vibration_time) / dt)
         time = np.arange(n_steps + 1) * dt
-        modal_p = _moving_modal_forces(s, load, step_frequency, v, time, startup, ramp_time)
+        modal_p, _ = _walker_modal_loads(s, load, step_frequency, v, time, startup, ramp_time)
         xp = None
 
     g_r = s.system.mesh.interpolation(np.array(s.points)).toarray()

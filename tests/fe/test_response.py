@@ -15,9 +15,10 @@ from footcheck.fe.beam import BeamModel, PointMass
 from footcheck.fe.response import (
     ConvergenceError,
     converge_mesh,
-    foh_time_step,
+    hold_time_step,
     half_cosine_ramp,
     mdf_response,
+    phi_functions,
     moving_response,
     newmark_response,
     stationary_response,
@@ -40,10 +41,21 @@ def f1_exact() -> float:
 
 
 def test_small_formulas():
-    # ln(1000)/(zeta omega); h = sqrt(12 tol)/Omega; ramp r(0)=0, r(T/2)=1/2, r(T)=1.
+    # ln(1000)/(zeta omega); h = (384 tol)^(1/4)/Omega; ramp r(0)=0, r(T/2)=1/2, r(T)=1.
     assert steady_state_duration(0.01, 10.0) == pytest.approx(math.log(1000) / 0.1)
-    assert foh_time_step(50.0, 1e-4) == pytest.approx(math.sqrt(12e-4) / 50.0)
+    assert hold_time_step(50.0, 1e-4) == pytest.approx((384e-4) ** 0.25 / 50.0)
     assert np.allclose(half_cosine_ramp(np.array([0.0, 0.5, 1.0, 3.0]), 1.0), [0, 0.5, 1, 1])
+
+
+@pytest.mark.parametrize("z", [0.3 + 0.2j, -0.05 + 0.9j, 0.99j, 1.01j, -2.0 + 15.0j])
+def test_phi_functions_match_closed_forms(z):
+    # phi_1 = (e^z - 1)/z, phi_2 = (e^z - 1 - z)/z^2, phi_3 = (e^z - 1 - z - z^2/2)/z^3,
+    # phi_4 = (e^z - 1 - z - z^2/2 - z^3/6)/z^4 (series branch |z| < 1, recurrence above;
+    # the direct forms lose ~eps/|z|^4 -> tolerance 1e-9 here).
+    e = np.exp(z)
+    expected = [(e - 1) / z, (e - 1 - z) / z**2, (e - 1 - z - z**2 / 2) / z**3,
+                (e - 1 - z - z**2 / 2 - z**3 / 6) / z**4]
+    assert np.allclose(phi_functions(z), expected, rtol=1e-9, atol=0)
 
 
 # ------------------------------------------------------------------ stationary
@@ -100,15 +112,15 @@ def test_off_centre_response_and_two_points():
 
 
 @pytest.mark.parametrize("tol", [1e-4, 1e-2])
-def test_moving_foh_within_stated_bound_of_exact_gsdf(tol):
+def test_moving_integrator_within_stated_bound_of_exact_gsdf(tol):
     # Simply supported span, mode 1 only: p_1(t) = phi_1(v t) F(t) with
     # phi_1 = sin(pi x / L)/sqrt(m_bar) -> the paper's Table 5 moving GSDF load
     # F(t) sin(pi t / t_d), t_d = L/v, which ClosedFormResponse integrates exactly via
     # HarmonicForce.sine_modulated. The FOH integrator's peak error is bounded by
-    # foh_tolerance (Omega_max h)^2/12 (measured 0.58 tol); mode-shape error 1e-5.
+    # force_tolerance (Omega_max h)^2/12 (measured 0.58 tol); mode-shape error 1e-5.
     fs = 2.2
     r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=32,
-                        free_vibration_time=0.0, foh_tolerance=tol)
+                        free_vibration_time=0.0, force_tolerance=tol)
     v = murray_table3()(fs)
     t_d = L / v
     m_bar = M * L / 2
@@ -118,7 +130,7 @@ def test_moving_foh_within_stated_bound_of_exact_gsdf(tol):
         HarmonicForce(amp, omg, phs).sine_modulated(math.pi / t_d),
     )
     expected, when = peak_abs(cf.acceleration, np.linspace(0, t_d, 20001))
-    assert r.integrator == "foh-exact"
+    assert r.integrator == "hermite-hold-exact"
     assert r.speed == pytest.approx(v)
     assert r.peak_acceleration == pytest.approx(expected, rel=tol + 2e-5)
     assert abs(r.peak_acceleration / expected - 1) > 1e-3 * tol  # the bound is not vacuous
