@@ -56,32 +56,43 @@ def best_time(fun, repeat: int = REPEAT):
 
 def main() -> None:
     load = murray_table2()
-    print(f"{'span':>4} {'case':>10} {'a_MDF':>8} {'a_NM':>8} {'dt_NM':>9} {'n_el':>4} "
-          f"{'t_MDF s':>8} {'t_NM s':>8} {'ratio':>7}")
+    print(
+        f"{'span':>4} {'case':>10} {'a_MDF':>8} {'a_NM':>8} {'dt_NM':>9} {'n_el':>4} "
+        f"{'t_MDF s':>8} {'t_NM s':>8} {'ratio':>7}"
+    )
     total_mdf = total_nm = 0.0
     for span, (m, i, rule) in BRIDGES.items():
         model = BeamModel.uniform(span, E * i, m, "pinned")
-        f1 = modal_analysis(assemble(mesh_beam(model, elements_per_span=32)),
-                            n_modes=1).frequencies[0]
+        f1 = modal_analysis(
+            assemble(mesh_beam(model, elements_per_span=32)), n_modes=1
+        ).frequencies[0]
         fs = rule if isinstance(rule, float) else f1 / rule
         for case in ("stationary", "moving"):
-            t_mdf, r = best_time(lambda: mdf_response(model, load, fs, case))
+            t_mdf, r = best_time(lambda m=model, f=fs, c=case: mdf_response(m, load, f, c))
             dt = 1.0 / (10.0 * f1)
             while True:
-                nm = newmark_response(model, load, fs, case=case, dt=dt,
-                                      elements_per_span=r.elements_per_span)
+                nm = newmark_response(
+                    model, load, fs, case=case, dt=dt, elements_per_span=r.elements_per_span
+                )
                 if abs(nm.peak_acceleration / r.peak_acceleration - 1) < AGREE:
                     break
                 dt /= 2
-            t_nm, nm = best_time(lambda: newmark_response(
-                model, load, fs, case=case, dt=dt, elements_per_span=r.elements_per_span),
-                repeat=1)
+            n_el = r.elements_per_span
+            t_nm, nm = best_time(
+                lambda m=model, f=fs, c=case, h=dt, n=n_el: newmark_response(
+                    m, load, f, case=c, dt=h, elements_per_span=n
+                ),
+                repeat=1,
+            )
             total_mdf += t_mdf
             total_nm += t_nm
-            print(f"{span:>4} {case:>10} {r.peak_acceleration:8.4f} {nm.peak_acceleration:8.4f} "
-                  f"{dt:9.2e} {r.n_elements:>4} {t_mdf:8.4f} {t_nm:8.4f} {t_nm / t_mdf:7.1f}")
-    print(f"total: MDF {total_mdf:.3f} s, Newmark {total_nm:.3f} s, "
-          f"ratio {total_nm / total_mdf:.1f}")
+            print(
+                f"{span:>4} {case:>10} {r.peak_acceleration:8.4f} {nm.peak_acceleration:8.4f} "
+                f"{dt:9.2e} {r.n_elements:>4} {t_mdf:8.4f} {t_nm:8.4f} {t_nm / t_mdf:7.1f}"
+            )
+    print(
+        f"total: MDF {total_mdf:.3f} s, Newmark {total_nm:.3f} s, ratio {total_nm / total_mdf:.1f}"
+    )
 
 
 if __name__ == "__main__":

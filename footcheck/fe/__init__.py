@@ -1,1 +1,59 @@
-"""Beam finite-element core of the MDF method (vertical bending, SI units)."""
+"""Beam finite-element core of the MDF method (vertical bending of a straight beam, SI units).
+
+``beam``: model, Hermite element matrices, mesh, assembly, supports. ``modal``: modal
+analysis, mass-normalised modes, modal GSDF. ``response``: modal time history for a
+stationary or moving walker, full-system Newmark cross-check, mesh convergence loop.
+Theory, error bounds and validation: docs/method-mdf.md. Not a general FE package.
+"""
+
+from footcheck.fe.beam import (
+    SUPPORT_TYPES,
+    BeamModel,
+    DistributedMass,
+    FeSystem,
+    Mesh,
+    PointMass,
+    Segment,
+    Span,
+    assemble,
+    mesh_beam,
+)
+from footcheck.fe.modal import ModalBasis, ModalGsdf, default_cutoff_hz, modal_analysis, modal_gsdf
+from footcheck.fe.response import (
+    ANALYSES,
+    STARTUP_TREATMENTS,
+    ConvergenceError,
+    MdfResult,
+    converge_mesh,
+    mdf_response,
+    moving_response,
+    newmark_response,
+    stationary_response,
+)
+
+__all__ = [
+    "ANALYSES",
+    "STARTUP_TREATMENTS",
+    "SUPPORT_TYPES",
+    "BeamModel",
+    "ConvergenceError",
+    "DistributedMass",
+    "FeSystem",
+    "MdfResult",
+    "Mesh",
+    "ModalBasis",
+    "ModalGsdf",
+    "PointMass",
+    "Segment",
+    "Span",
+    "assemble",
+    "converge_mesh",
+    "default_cutoff_hz",
+    "mdf_response",
+    "mesh_beam",
+    "modal_analysis",
+    "modal_gsdf",
+    "moving_response",
+    "newmark_response",
+    "stationary_response",
+]

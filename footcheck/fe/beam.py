@@ -223,7 +223,9 @@ class BeamModel:
         m = np.broadcast_to(np.asarray(mass_per_length, dtype=float), (n,))
         sup = (supports,) * (n + 1) if isinstance(supports, str) else tuple(supports)
         return cls(
-            tuple(Span(float(a), float(b), float(c)) for a, b, c in zip(lengths, ei, m, strict=True)),
+            tuple(
+                Span(float(a), float(b), float(c)) for a, b, c in zip(lengths, ei, m, strict=True)
+            ),
             sup,
             **kwargs,
         )
@@ -248,7 +250,9 @@ class BeamModel:
             if g.x_start <= x <= g.x_end:
                 return g.flexural_stiffness, g.mass_per_length
         ends = self.span_ends
-        i = int(np.clip(np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1, 0, len(self.spans) - 1))
+        i = int(
+            np.clip(np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1, 0, len(self.spans) - 1)
+        )
         s = self.spans[i]
         return s.flexural_stiffness, s.mass_per_length
 
@@ -430,9 +434,7 @@ class Mesh:
         cols = full_to_free[cols_full]
         rows = np.repeat(np.arange(x.size), 4).reshape(-1, 4)
         keep = cols >= 0
-        return sp.csr_matrix(
-            (n[keep], (rows[keep], cols[keep])), shape=(x.size, self.free.size)
-        )
+        return sp.csr_matrix((n[keep], (rows[keep], cols[keep])), shape=(x.size, self.free.size))
 
 
 def _sub_intervals(a: float, b: float, n: int) -> np.ndarray:
@@ -540,8 +542,15 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
         raise ValueError(f"mass_matrix {mass_matrix!r} unknown; valid: {list(MASS_MATRICES)}")
     element_mass = element_consistent_mass if mass_matrix == "consistent" else element_lumped_mass
     n_full = 2 * mesh.nodes.size
-    ke = np.stack([element_stiffness(ei, L) for ei, L in zip(mesh.flexural_stiffness, mesh.lengths, strict=True)])
-    me = np.stack([element_mass(m, L) for m, L in zip(mesh.mass_per_length, mesh.lengths, strict=True)])
+    ke = np.stack(
+        [
+            element_stiffness(ei, L)
+            for ei, L in zip(mesh.flexural_stiffness, mesh.lengths, strict=True)
+        ]
+    )
+    me = np.stack(
+        [element_mass(m, L) for m, L in zip(mesh.mass_per_length, mesh.lengths, strict=True)]
+    )
     dofs = 2 * np.arange(mesh.n_elements)[:, None] + np.arange(4)[None, :]
     rows = [np.repeat(dofs, 4, axis=1).ravel()]
     cols = [np.tile(dofs, (1, 4)).ravel()]

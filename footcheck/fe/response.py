@@ -177,7 +177,9 @@ def hold_time_step(omega_max: float, tol: float = FORCE_TOLERANCE) -> float:
 def half_cosine_ramp(t: np.ndarray, ramp_time: float) -> np.ndarray:
     """``r(t) = (1 - cos(pi t / T_r)) / 2`` for ``t < T_r``, 1 after; smooth start of a load."""
     t = np.asarray(t, dtype=float)
-    return np.where(t < ramp_time, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, None) / ramp_time)), 1.0)
+    return np.where(
+        t < ramp_time, 0.5 * (1.0 - np.cos(np.pi * np.clip(t, 0, None) / ramp_time)), 1.0
+    )
 
 
 def default_response_point(model: BeamModel) -> float:
@@ -371,7 +373,7 @@ def _cos_modulated(force: HarmonicForce, omega_m: float) -> HarmonicForce:
 def _ramped_pieces(
     osc: Oscillator, force: HarmonicForce, ramp_time: float
 ) -> tuple[ClosedFormResponse, ClosedFormResponse]:
-    """Exact response to ``r(t) F(t)``: a sum of harmonics up to T_r, then F from the state at T_r."""
+    """Exact response to ``r(t) F(t)``: harmonics up to T_r, then F from the state at T_r."""
     half = HarmonicForce(0.5 * force.amplitude, force.omega, force.phase)
     mod = _cos_modulated(half, math.pi / ramp_time)
     ramped = HarmonicForce(
@@ -385,7 +387,9 @@ def _ramped_pieces(
     return first, second
 
 
-def _output_grid(freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float) -> np.ndarray:
+def _output_grid(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> np.ndarray:
     """Sampling grid: ``SAMPLES_PER_PERIOD`` per period of the load and of each mode while its
     free vibration is alive (``ln(1000)/(zeta omega)``), over ``[0, duration]``."""
     parts = [np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load)), [duration]]
@@ -446,9 +450,16 @@ def stationary_response(
     if response_points is None and position is not None:
         response_points = position
     s = _setup(
-        model, load, response_points, [] if position is None else [position],
-        damping=damping, startup=startup, elements_per_span=elements_per_span,
-        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        model,
+        load,
+        response_points,
+        [] if position is None else [position],
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )
     xp = s.points[0] if position is None else float(position)
@@ -483,9 +494,16 @@ def stationary_response(
     f_load = max(omg) / (2 * math.pi)
     time = _output_grid(s.basis.frequencies, s.zeta, f_load, duration)
     return _result(
-        "stationary", s, time, acc, acc(time),
-        integrator="closed-form", dt=1.0 / (SAMPLES_PER_PERIOD * f_load), startup=startup,
-        step_frequency=float(step_frequency), load_position=xp,
+        "stationary",
+        s,
+        time,
+        acc,
+        acc(time),
+        integrator="closed-form",
+        dt=1.0 / (SAMPLES_PER_PERIOD * f_load),
+        startup=startup,
+        step_frequency=float(step_frequency),
+        load_position=xp,
     )
 
 
@@ -504,8 +522,14 @@ def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable 
 
 
 def _walker_modal_loads(
-    s: _Setup, load: WalkingLoad, step_frequency: float, speed: float, t: np.ndarray,
-    startup: str, ramp_time: float, with_derivative: bool = False,
+    s: _Setup,
+    load: WalkingLoad,
+    step_frequency: float,
+    speed: float,
+    t: np.ndarray,
+    startup: str,
+    ramp_time: float,
+    with_derivative: bool = False,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Modal forces ``p_n(t) = phi_n(v t) F(t) r(t)`` (N/sqrt(kg)), zero once the walker has
     left, and optionally ``dp_n/dt = (F r)' phi_n + F r v phi_n'`` (left limits)."""
@@ -518,8 +542,9 @@ def _walker_modal_loads(
     if startup == "ramp":
         r = half_cosine_ramp(t[on], ramp_time)
         if with_derivative:
-            dr = np.where(t[on] < ramp_time,
-                          0.5 * np.pi / ramp_time * np.sin(np.pi * t[on] / ramp_time), 0.0)
+            dr = np.where(
+                t[on] < ramp_time, 0.5 * np.pi / ramp_time * np.sin(np.pi * t[on] / ramp_time), 0.0
+            )
             df = df * r + f * dr
         f = f * r
     x = np.minimum(speed * t[on], total)
@@ -589,8 +614,9 @@ class _HermiteHold:
         t = np.asarray(t, dtype=float)
         k = np.clip(np.floor(t / self.h).astype(int), 0, self.p.shape[0] - 2)
         s = np.clip(t - k * self.h, 0.0, self.h)[:, None]
-        c = _hold_coefficients(self.p[k], self.p[k + 1], self.d_plus[k], self.d_minus[k + 1],
-                               self.h)
+        c = _hold_coefficients(
+            self.p[k], self.p[k + 1], self.d_plus[k], self.d_minus[k + 1], self.h
+        )
         z = lam[None, :] * s
         ph = phi_functions(z)
         fact = (1.0, 1.0, 2.0, 6.0)
@@ -648,9 +674,16 @@ def moving_response(
     """
     v = _walker_speed(step_frequency, speed, speed_table)
     s = _setup(
-        model, load, response_points, [],
-        damping=damping, startup=startup, elements_per_span=elements_per_span,
-        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        model,
+        load,
+        response_points,
+        [],
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )
     t_d = crossing_time(model.total_length, v)
@@ -665,8 +698,9 @@ def moving_response(
     h = t_d / n_cross
     n_steps = n_cross + math.ceil(free_vibration_time / h)
     time = np.arange(n_steps + 1) * h
-    p, d_minus = _walker_modal_loads(s, load, step_frequency, v, time, startup, ramp_time,
-                                     with_derivative=True)
+    p, d_minus = _walker_modal_loads(
+        s, load, step_frequency, v, time, startup, ramp_time, with_derivative=True
+    )
     d_plus = d_minus.copy()
     d_plus[n_cross:] = 0.0  # the walker has left: right-limit derivative at t_d is zero
     hold = _HermiteHold.run(s.basis.omega, s.zeta, h, p, d_plus, d_minus)
@@ -677,17 +711,25 @@ def moving_response(
 
     grid = phi_r @ hold.modal_acceleration().T
     return _result(
-        "moving", s, time, acc, grid,
-        integrator="hermite-hold-exact", dt=h, startup=startup,
-        step_frequency=float(step_frequency), speed=v,
+        "moving",
+        s,
+        time,
+        acc,
+        grid,
+        integrator="hermite-hold-exact",
+        dt=h,
+        startup=startup,
+        step_frequency=float(step_frequency),
+        speed=v,
     )
 
 
 # ---------------------------------------------------------- full-system Newmark
 
 
-def modal_damping_matrix(mass: np.ndarray, shapes: np.ndarray, omega: np.ndarray,
-                         zeta: np.ndarray) -> np.ndarray:
+def modal_damping_matrix(
+    mass: np.ndarray, shapes: np.ndarray, omega: np.ndarray, zeta: np.ndarray
+) -> np.ndarray:
     """``C = M Phi diag(2 zeta omega) Phi^T M`` for mass-normalised ``Phi`` (N*s/m-type).
 
     With the complete set of modes, ``Phi^T C Phi = diag(2 zeta_n omega_n)`` exactly
@@ -737,9 +779,16 @@ def newmark_response(
         response_points = position
     extra = [position] if (case == "stationary" and position is not None) else []
     s = _setup(
-        model, load, response_points, extra,
-        damping=damping, startup=startup, elements_per_span=elements_per_span,
-        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        model,
+        load,
+        response_points,
+        extra,
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )
     k = s.system.stiffness.toarray()
@@ -785,16 +834,26 @@ def newmark_response(
     for i in range(n_steps):
         rhs = mphi @ modal_p[i + 1] + a1 @ u + a2 @ vel + a3 @ acc
         u_new = sla.lu_solve(lu, rhs)
-        vel_new = (gamma / (beta * dt)) * (u_new - u) + (1 - gamma / beta) * vel + dt * (
-            1 - gamma / (2 * beta)
-        ) * acc
+        vel_new = (
+            (gamma / (beta * dt)) * (u_new - u)
+            + (1 - gamma / beta) * vel
+            + dt * (1 - gamma / (2 * beta)) * acc
+        )
         acc = (u_new - u) / (beta * dt**2) - vel / (beta * dt) - (1 / (2 * beta) - 1) * acc
         u, vel = u_new, vel_new
         out[:, i + 1] = g_r @ acc
     return _result(
-        case, s, time, None, out,
-        integrator="newmark", dt=float(dt), startup=startup,
-        step_frequency=float(step_frequency), speed=v, load_position=xp,
+        case,
+        s,
+        time,
+        None,
+        out,
+        integrator="newmark",
+        dt=float(dt),
+        startup=startup,
+        step_frequency=float(step_frequency),
+        speed=v,
+        load_position=xp,
     )
 
 
@@ -832,7 +891,9 @@ def converge_mesh(
     while n <= max_elements_per_span:
         res = analysis(n)
         history.append((n, res.peak_acceleration))
-        if prev is not None and abs(res.peak_acceleration - prev) <= tol * abs(res.peak_acceleration):
+        if prev is not None and abs(res.peak_acceleration - prev) <= tol * abs(
+            res.peak_acceleration
+        ):
             return dataclasses.replace(res, convergence=tuple(history))
         prev, n = res.peak_acceleration, 2 * n
     raise ConvergenceError(
@@ -865,5 +926,7 @@ def mdf_response(
     fun = ANALYSES[case]
     return converge_mesh(
         lambda n: fun(model, load, step_frequency, elements_per_span=n, **options),
-        start=start, tol=tol, max_elements_per_span=max_elements_per_span,
+        start=start,
+        tol=tol,
+        max_elements_per_span=max_elements_per_span,
     )

@@ -106,7 +106,7 @@ def test_mesh_has_nodes_at_breakpoints_and_equal_elements_between():
         mesh.node_index(x)  # raises if missing
     # between breakpoints the element length is constant
     pts = np.array([0, 3, 4.4, 7, 10, 12, 18, 25, 30.0])
-    for a, b in zip(pts[:-1], pts[1:]):
+    for a, b in zip(pts[:-1], pts[1:], strict=False):
         inside = (mesh.nodes[:-1] >= a - 1e-9) & (mesh.nodes[1:] <= b + 1e-9)
         assert np.ptp(mesh.lengths[inside]) < 1e-9
     # at least 8 elements in every span
@@ -197,8 +197,9 @@ def test_stable_layouts_are_accepted(supports):
         (dict(spans=[-1.0], supports="pinned"), "length"),
         (dict(spans=[L], supports="pinned", point_masses=(PointMass(16.0, 1.0),)), "outside"),
         (
-            dict(spans=[L], supports="pinned",
-                 segments=(Segment(0, 8, EI, M), Segment(7, 9, EI, M))),
+            dict(
+                spans=[L], supports="pinned", segments=(Segment(0, 8, EI, M), Segment(7, 9, EI, M))
+            ),
             "overlap",
         ),
     ],

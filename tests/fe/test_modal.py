@@ -61,7 +61,7 @@ def test_consistent_mass_converges_monotonically_from_above(supports):
     beta_l = math.pi if supports[1] == "pinned" else 1.875104
     exact = eb_frequency(beta_l)
     f = [basis(supports, elements_per_span=n).frequencies[0] for n in (1, 2, 4, 8, 16, 32)]
-    assert all(a > b for a, b in zip(f[:-1], f[1:]))
+    assert all(a > b for a, b in zip(f[:-1], f[1:], strict=False))
     assert all(x > exact * (1 - 1e-7) for x in f)  # 1e-7: beta_L constant given to 7 digits
 
 
@@ -78,8 +78,9 @@ def test_modes_are_mass_normalised_and_m_orthogonal():
     m = b.system.mass.toarray()
     k = b.system.stiffness.toarray()
     assert np.allclose(b.shapes.T @ m @ b.shapes, np.eye(b.n_modes), atol=1e-10)
-    assert np.allclose(b.shapes.T @ k @ b.shapes, np.diag(b.omega**2), rtol=1e-9,
-                       atol=1e-9 * b.omega[-1] ** 2)
+    assert np.allclose(
+        b.shapes.T @ k @ b.shapes, np.diag(b.omega**2), rtol=1e-9, atol=1e-9 * b.omega[-1] ** 2
+    )
 
 
 def test_mode_shape_between_nodes_matches_sine():

@@ -43,8 +43,9 @@ def bridge(span: float) -> BeamModel:
 
 
 def f1(span: float) -> float:
-    return modal_analysis(assemble(mesh_beam(bridge(span), elements_per_span=32)),
-                          n_modes=1).frequencies[0]
+    return modal_analysis(
+        assemble(mesh_beam(bridge(span), elements_per_span=32)), n_modes=1
+    ).frequencies[0]
 
 
 def step_frequency(span: float) -> float:

@@ -15,12 +15,12 @@ from footcheck.fe.beam import BeamModel, PointMass
 from footcheck.fe.response import (
     ConvergenceError,
     converge_mesh,
-    hold_time_step,
     half_cosine_ramp,
+    hold_time_step,
     mdf_response,
-    phi_functions,
     moving_response,
     newmark_response,
+    phi_functions,
     stationary_response,
     steady_state_duration,
 )
@@ -53,8 +53,12 @@ def test_phi_functions_match_closed_forms(z):
     # phi_4 = (e^z - 1 - z - z^2/2 - z^3/6)/z^4 (series branch |z| < 1, recurrence above;
     # the direct forms lose ~eps/|z|^4 -> tolerance 1e-9 here).
     e = np.exp(z)
-    expected = [(e - 1) / z, (e - 1 - z) / z**2, (e - 1 - z - z**2 / 2) / z**3,
-                (e - 1 - z - z**2 / 2 - z**3 / 6) / z**4]
+    expected = [
+        (e - 1) / z,
+        (e - 1 - z) / z**2,
+        (e - 1 - z - z**2 / 2) / z**3,
+        (e - 1 - z - z**2 / 2 - z**3 / 6) / z**4,
+    ]
     assert np.allclose(phi_functions(z), expected, rtol=1e-9, atol=0)
 
 
@@ -87,8 +91,9 @@ def test_stationary_matches_gsdf_closed_form_at_midspan():
     from footcheck.fe.beam import assemble, mesh_beam
     from footcheck.fe.modal import modal_analysis
 
-    b = modal_analysis(assemble(mesh_beam(BRIDGE, elements_per_span=32, extra_nodes=[L / 2])),
-                       n_modes=1)
+    b = modal_analysis(
+        assemble(mesh_beam(BRIDGE, elements_per_span=32, extra_nodes=[L / 2])), n_modes=1
+    )
     m_bar = 1.0 / b.shape_at(L / 2)[0, 0] ** 2
     amp, omg, phs = LOAD.components(2.2)
     cf = ClosedFormResponse(Oscillator(m_bar, b.omega[0], ZETA), HarmonicForce(amp, omg, phs))
@@ -99,10 +104,12 @@ def test_stationary_matches_gsdf_closed_form_at_midspan():
 def test_off_centre_response_and_two_points():
     # Symmetry: walker at x and response at L - x equals walker at L - x and response
     # at x (Maxwell-Betti reciprocity for the modal sum phi_n(x_p) phi_n(x_r)); exact.
-    a = stationary_response(BRIDGE, LOAD, 2.0, position=4.0, response_points=[11.0, 7.5],
-                            duration=5.0)
-    b = stationary_response(BRIDGE, LOAD, 2.0, position=11.0, response_points=[4.0, 7.5],
-                            duration=5.0)
+    a = stationary_response(
+        BRIDGE, LOAD, 2.0, position=4.0, response_points=[11.0, 7.5], duration=5.0
+    )
+    b = stationary_response(
+        BRIDGE, LOAD, 2.0, position=11.0, response_points=[4.0, 7.5], duration=5.0
+    )
     assert a.peaks[0] == pytest.approx(b.peaks[0], rel=1e-9)
     assert a.peak_acceleration == max(a.peaks)
     assert a.acceleration.shape == (2, a.time.size)
@@ -119,8 +126,15 @@ def test_moving_integrator_within_stated_bound_of_exact_gsdf(tol):
     # HarmonicForce.sine_modulated. The FOH integrator's peak error is bounded by
     # force_tolerance (Omega_max h)^2/12 (measured 0.58 tol); mode-shape error 1e-5.
     fs = 2.2
-    r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=32,
-                        free_vibration_time=0.0, force_tolerance=tol)
+    r = moving_response(
+        BRIDGE,
+        LOAD,
+        fs,
+        n_modes=1,
+        elements_per_span=32,
+        free_vibration_time=0.0,
+        force_tolerance=tol,
+    )
     v = murray_table3()(fs)
     t_d = L / v
     m_bar = M * L / 2
@@ -145,8 +159,7 @@ def test_moving_load_uses_consistent_loads_not_nodal_snapping():
     # makes p_1 piecewise constant in x; measured that way the peak is 0.7 % low, outside
     # the tolerance.
     fs = 2.2
-    r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=4,
-                        free_vibration_time=0.0)
+    r = moving_response(BRIDGE, LOAD, fs, n_modes=1, elements_per_span=4, free_vibration_time=0.0)
     assert r.n_elements == 4
     t_d = L / murray_table3()(fs)
     amp, omg, phs = LOAD.components(fs)
@@ -169,8 +182,9 @@ def test_startup_treatment_makes_peak_mesh_independent(startup):
     # Eq. 1 starts with F(0) = 0.5 P. With the cut-off (or the ramp) the peak must not
     # change by more than 0.1 % between 8, 16, 32 and 64 elements.
     peaks = [
-        stationary_response(BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=8.0,
-                            startup=startup).peak_acceleration
+        stationary_response(
+            BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=8.0, startup=startup
+        ).peak_acceleration
         for n in (8, 16, 32, 64)
     ]
     assert np.ptp(peaks) <= 1e-3 * peaks[-1]
@@ -181,8 +195,9 @@ def test_without_startup_treatment_peak_grows_with_mesh():
     # odd modes at mid-span) to the initial acceleration, so more elements -> larger peak.
     # This is why the treatment exists; the difference is far above 0.1 %.
     peaks = [
-        stationary_response(BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=0.5,
-                            startup="none").peak_acceleration
+        stationary_response(
+            BRIDGE, LOAD, OFF_RESONANCE, elements_per_span=n, duration=0.5, startup="none"
+        ).peak_acceleration
         for n in (4, 8)
     ]
     treated = stationary_response(BRIDGE, LOAD, OFF_RESONANCE, duration=0.5).peak_acceleration
@@ -202,7 +217,7 @@ def test_newmark_full_system_converges_to_modal_stationary():
     for dt in (4e-3, 2e-3, 1e-3, 5e-4):
         nm = newmark_response(BRIDGE, LOAD, 2.2, dt=dt, duration=3.0, elements_per_span=8)
         errs.append(abs(nm.peak_acceleration / ref.peak_acceleration - 1))
-    assert all(a > 2.5 * b for a, b in zip(errs[:-1], errs[1:]))
+    assert all(a > 2.5 * b for a, b in zip(errs[:-1], errs[1:], strict=False))
     assert errs[-1] < 1e-3
     assert nm.integrator == "newmark"
 
@@ -212,12 +227,21 @@ def test_newmark_full_system_all_modes_moving_ramped():
     # ramped load, moving walker, response at quarter span where modes 1 and 2 both act.
     # The modal solution uses the same modes; Newmark converges to it: < 0.2 % at 5e-4 s.
     bridge = BeamModel.uniform(L, EI, M, point_masses=(PointMass(5.0, 500.0),))
-    kw = dict(response_points=[L / 4], elements_per_span=4, startup="ramp", n_modes=6,
-              speed=4.0, free_vibration_time=0.5)
+    kw = dict(
+        response_points=[L / 4],
+        elements_per_span=4,
+        startup="ramp",
+        n_modes=6,
+        speed=4.0,
+        free_vibration_time=0.5,
+    )
     ref = moving_response(bridge, LOAD, 2.0, **kw)
     errs = [
-        abs(newmark_response(bridge, LOAD, 2.0, case="moving", dt=dt, **kw).peak_acceleration
-            / ref.peak_acceleration - 1)
+        abs(
+            newmark_response(bridge, LOAD, 2.0, case="moving", dt=dt, **kw).peak_acceleration
+            / ref.peak_acceleration
+            - 1
+        )
         for dt in (2e-3, 5e-4)
     ]
     assert errs[1] < errs[0]
@@ -242,7 +266,8 @@ def test_convergence_failure_is_loud():
     with pytest.raises(ConvergenceError, match="not converged"):
         converge_mesh(
             lambda n: stationary_response(BRIDGE, LOAD, 2.2, elements_per_span=n, duration=2.0),
-            start=4, max_elements_per_span=4,
+            start=4,
+            max_elements_per_span=4,
         )
 
 
