@@ -1,0 +1,357 @@
+"""Pseudo-force response spectrum of one stationary walker; paper, Section 2.5 and Fig. 3.
+
+The ordinate at natural frequency ``f`` and damping ratio ``zeta`` is (paper, Eq. 4)::
+
+    F(f, zeta) = max over f_s of  max_{0 <= t <= T} |a(t)| * m_bar
+
+where ``a`` is the acceleration of the GSDF ``m_bar a + c v + k x = P sum_i alpha_i
+cos(2 pi i f_s t + phi_i)`` started from rest. ``F`` does not depend on ``m_bar``, so it
+is computed for unit mass. The step frequency ``f_s`` is the worst one in the walking
+range (rule ``worst``) or the resonant one of
+:func:`footcheck.loads.step_frequency.resonant_step_frequency` (rule ``resonant``).
+
+The peak from rest is computed by :func:`footcheck.spectrum.kernel.periodic_peak` (closed
+form, stroboscopic sampling, analytic slow-beat extremes, rigorous tail bound, Newton
+polish); the worst ``f_s`` by a coarse grid holding every resonance ``f/i`` and both
+range ends, then a zoom around the two best candidates down to ``step_tolerance``. See
+docs/method-spectrum.md for the error budget.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from footcheck.loads.step_frequency import resonant_step_frequency
+from footcheck.loads.walking import WalkingLoad, murray_table2
+from footcheck.spectrum.kernel import TWO_PI, periodic_peak
+from footcheck.spectrum.result import PseudoForceSpectrum, SpectrumError
+
+#: Fig. 3 of the paper spans 1-10 Hz; 0.01 Hz step
+DEFAULT_FREQUENCIES = np.round(np.arange(100, 1001) / 100.0, 2)
+DEFAULT_DAMPING = (0.005, 0.01, 0.02, 0.03, 0.05)
+RULES = ("worst", "resonant")
+DURATION_RULES = ("auto", "steady")
+#: transient decay level of the ``auto`` duration: exp(-zeta omega T) = 1/1000
+AUTO_DECAY = 1e-3
+#: coarse step-frequency grid spacing of the worst-case search (Hz)
+COARSE_STEP = 0.05
+#: items per kernel call (bounds the memory of the (items, phases, chunk) arrays)
+BATCH = 2048
+
+Evaluator = Callable[..., tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+def auto_duration(omega: np.ndarray | float, zeta: np.ndarray | float) -> np.ndarray | float:
+    """Load duration (s) after which the start-up transient has decayed to 0.1 %.
+
+    ``T = ln(1000) / (zeta omega)``, i.e. ``exp(-zeta omega T) = AUTO_DECAY``.
+    """
+    return math.log(1.0 / AUTO_DECAY) / (np.asarray(zeta) * np.asarray(omega))
+
+
+def load_arrays(load: WalkingLoad) -> tuple[np.ndarray, np.ndarray]:
+    """Harmonic orders and complex amplitudes ``alpha_i P exp(i phi_i)`` (N) of ``load``."""
+    orders = np.array([h.order for h in load.harmonics], dtype=float)
+    force = np.array([load.amplitude(h) * np.exp(1j * h.phase) for h in load.harmonics])
+    return orders, force
+
+
+def check_grid(frequencies, damping_ratios) -> tuple[np.ndarray, np.ndarray]:
+    """Validated, sorted float arrays of frequencies (Hz, > 0) and damping ratios (0 < zeta < 1)."""
+    f = np.atleast_1d(np.asarray(frequencies, dtype=float))
+    z = np.atleast_1d(np.asarray(damping_ratios, dtype=float))
+    if f.ndim != 1 or f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise SpectrumError("frequencies must be a non-empty 1-D list of positive values (Hz)")
+    if z.ndim != 1 or z.size == 0 or np.any(z <= 0) or np.any(z >= 1):
+        raise SpectrumError("damping ratios must be a non-empty 1-D list with 0 < zeta < 1")
+    if np.any(np.diff(f) <= 0) or np.any(np.diff(z) <= 0):
+        raise SpectrumError("frequencies and damping ratios must be strictly increasing")
+    return f, z
+
+
+def check_rule(rule: str) -> str:
+    if rule not in RULES:
+        raise SpectrumError(f"unknown step-frequency rule {rule!r}; valid: {', '.join(RULES)}")
+    return rule
+
+
+def _duration_of(duration: str | float, omega: np.ndarray, zeta: np.ndarray) -> np.ndarray:
+    if isinstance(duration, str):
+        if duration == "auto":
+            return auto_duration(omega, zeta)
+        if duration == "steady":
+            return np.full(omega.shape, np.inf)
+        raise SpectrumError(
+            f"unknown duration rule {duration!r}; valid: {', '.join(DURATION_RULES)} "
+            "or a positive number of seconds"
+        )
+    d = float(duration)
+    if not d > 0:
+        raise SpectrumError(f"duration must be positive, got {duration!r} s")
+    return np.full(omega.shape, d)
+
+
+def _batched(fun, n: int, key: np.ndarray, *arrays: np.ndarray):
+    """Call ``fun`` on slices of ``arrays`` grouped by ``key`` (equal phase-grid size)."""
+    outs = None
+    for k in np.unique(key):
+        idx = np.flatnonzero(key == k)
+        for lo in range(0, idx.size, BATCH):
+            sel = idx[lo : lo + BATCH]
+            res = fun(*(a[sel] for a in arrays))
+            if outs is None:
+                outs = [np.empty((n, *r.shape[1:]), dtype=r.dtype) for r in res]
+            for o, r in zip(outs, res, strict=True):
+                o[sel] = r
+    return outs
+
+
+def stationary_evaluator(
+    omega: np.ndarray,
+    zeta: np.ndarray,
+    duration: np.ndarray,
+    load: WalkingLoad,
+    *,
+    samples_per_cycle: int = 24,
+    tail_tol: float = 1e-3,
+    n_polish: int = 3,
+) -> Evaluator:
+    """Function ``(point index, f_s, floor) -> (peak, steady peak, coefficients)``.
+
+    ``floor`` (per item, optional) skips items that provably cannot exceed it: their
+    peak is returned as ``-inf``; ``floor = inf`` returns only the steady-state peaks.
+    """
+    orders, force = load_arrays(load)
+
+    def run(om, ze, fs, du, fl):
+        peak, steady, c = periodic_peak(om, ze, fs, du, orders, force, floor=fl,
+                                        samples_per_cycle=samples_per_cycle, tail_tol=tail_tol,
+                                        n_polish=n_polish)
+        return np.where(peak > fl, peak, -np.inf), steady, c
+
+    def evaluate(point: np.ndarray, fs: np.ndarray, floor: np.ndarray | float = -np.inf):
+        om, ze, du = omega[point], zeta[point], duration[point]
+        fl = np.broadcast_to(np.asarray(floor, dtype=float), point.shape)
+        key = np.ceil(np.maximum(orders.max(), om / (TWO_PI * fs)))
+        return _batched(run, point.size, key, om, ze, fs, du, fl)
+
+    return evaluate
+
+
+def worst_step_frequency(
+    evaluate: Evaluator,
+    frequency: np.ndarray,
+    load: WalkingLoad,
+    *,
+    step_tolerance: float = 1e-3,
+    coarse_step: float = COARSE_STEP,
+    n_brackets: int = 2,
+    bracket_gap: float = 0.1,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Worst step frequency of every point: coarse grid with resonances, then zoom.
+
+    Candidates: a grid over the walking range at about ``coarse_step`` (its ends
+    included) and every exact resonance ``f / i`` that falls in the range. The candidate
+    with the largest steady-state peak is resolved first; its peak is a floor below
+    which the other candidates are skipped when their bound ``S + |B|`` (steady-state
+    peak plus transient amplitude) cannot reach it. Around the ``n_brackets`` best
+    candidates (the runner-up only where it is within ``bracket_gap`` of the best), four
+    points at ``h/4`` and ``h/2`` either side are tried and the best kept, ``h``
+    shrinking fourfold from the grid step until ``h <= step_tolerance``.
+
+    Returns
+    -------
+    (step_frequency, peak, coefficients) : arrays over the points
+    """
+    lo, hi = load.step_range
+    n_pts = frequency.size
+    rows = np.arange(n_pts)
+    n_grid = max(2, int(round((hi - lo) / coarse_step)) + 1)
+    grid = np.linspace(lo, hi, n_grid)
+    orders = np.array([h.order for h in load.harmonics], dtype=float)
+    res = frequency[:, None] / orders[None, :]
+    res = np.where((res >= lo) & (res <= hi), res, grid[0])  # out-of-range: a duplicate
+    cand = np.concatenate([np.broadcast_to(grid, (n_pts, n_grid)), res], axis=1)
+    n_c = cand.shape[1]
+    pts = np.repeat(rows, n_c)
+    _, steady, coef = evaluate(pts, cand.ravel(), np.inf)
+    steady = steady.reshape(n_pts, n_c)
+    coef = coef.reshape(n_pts, n_c, -1)
+    first = np.argmax(steady, axis=1)
+    floor, _, _ = evaluate(rows, cand[rows, first])
+    val, _, _ = evaluate(pts, cand.ravel(), np.repeat(floor, n_c))
+    val = val.reshape(n_pts, n_c)
+    val[rows, first] = floor
+    order = np.argsort(-val, axis=1)
+    best_fs = cand[rows, order[:, 0]]
+    best_v = val[rows, order[:, 0]]
+    best_c = coef[rows, order[:, 0]]
+    offsets = np.array([-2, -1, 1, 2]) / 4.0
+    for r in range(min(n_brackets, n_c)):
+        # a runner-up bracket is zoomed only where it is within `bracket_gap` of the best
+        sel = rows if r == 0 else np.flatnonzero(val[rows, order[:, r]]
+                                                 >= (1.0 - bracket_gap) * best_v)
+        x, xv = cand[sel, order[sel, r]], val[sel, order[sel, r]]
+        h = (hi - lo) / (n_grid - 1)
+        while h > step_tolerance and sel.size:
+            trial = np.clip(x[:, None] + h * offsets[None, :], lo, hi)
+            v, c = _try(evaluate, trial, best_v[sel], sel)
+            k = np.argmax(v, axis=1)
+            at = np.arange(sel.size)
+            vk = v[at, k]
+            up = vk > xv
+            x = np.where(up, trial[at, k], x)
+            xv = np.where(up, vk, xv)
+            gain = xv > best_v[sel]
+            best_fs[sel] = np.where(gain, x, best_fs[sel])
+            best_c[sel] = np.where(gain[:, None], c[at, k], best_c[sel])
+            best_v[sel] = np.where(gain, xv, best_v[sel])
+            h /= 4.0
+    return best_fs, best_v, best_c
+
+
+def parabolic_polish(
+    evaluate: Evaluator,
+    fs: np.ndarray,
+    peak: np.ndarray,
+    load: WalkingLoad,
+    spacing: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Refine each worst step frequency by the vertex of a parabola through ``fs +- spacing``.
+
+    Near a resonance the peak is a smooth function of ``f_s`` and the vertex is close to
+    its crest; elsewhere (a range end) nothing changes. Only improvements are kept.
+    """
+    lo, hi = load.step_range
+    trial = np.clip(fs[:, None] + np.array([-spacing, 0.0, spacing]), lo, hi)
+    v, c = _try(evaluate, trial, -np.inf)
+    ym, y0, yp = v[:, 0], np.maximum(v[:, 1], peak), v[:, 2]
+    k = np.argmax(np.stack([ym, y0, yp], axis=1), axis=1)
+    rows = np.arange(fs.size)
+    best_fs, best_v, best_c = trial[rows, k], np.maximum(v[rows, k], y0), c[rows, k]
+    curv = ym + yp - 2.0 * y0
+    inner = (curv < 0) & (trial[:, 0] < fs) & (trial[:, 2] > fs)
+    shift = np.where(inner, 0.5 * spacing * (ym - yp) / np.where(inner, curv, 1.0), 0.0)
+    vert = np.clip(fs + np.clip(shift, -spacing, spacing), lo, hi)[:, None]
+    v, c = _try(evaluate, vert, -np.inf)
+    gain = v[:, 0] > best_v
+    return (np.where(gain, vert[:, 0], best_fs), np.where(gain, v[:, 0], best_v),
+            np.where(gain[:, None], c[:, 0], best_c))
+
+
+def _try(evaluate: Evaluator, trial: np.ndarray, floor: np.ndarray | float, rows=None):
+    """Evaluate a (points, tries) table of step frequencies; returns (peaks, coefficients)."""
+    n_pts, n_t = trial.shape
+    rows = np.arange(n_pts) if rows is None else rows
+    fl = np.repeat(np.broadcast_to(np.asarray(floor, dtype=float), (n_pts,)), n_t)
+    v, _, c = evaluate(np.repeat(rows, n_t), trial.ravel(), fl)
+    return v.reshape(n_pts, n_t), c.reshape(n_pts, n_t, -1)
+
+
+def _governing(c: np.ndarray, load: WalkingLoad) -> np.ndarray:
+    orders = np.array([h.order for h in load.harmonics])
+    return orders[np.argmax(np.abs(c), axis=1)]
+
+
+def _spread(fun, n_pts: int, workers: int):
+    """Run ``fun(point indices)`` on ``workers`` interleaved parts in threads."""
+    parts = [np.arange(r, n_pts, workers) for r in range(workers)]
+    parts = [p for p in parts if p.size]
+    if len(parts) == 1:
+        return [(parts[0], fun(parts[0]))]
+    with ThreadPoolExecutor(max_workers=len(parts)) as ex:
+        return list(zip(parts, ex.map(fun, parts), strict=True))
+
+
+def pseudo_force_spectrum(
+    frequencies: Sequence[float] | np.ndarray | None = None,
+    damping_ratios: Sequence[float] | np.ndarray = DEFAULT_DAMPING,
+    *,
+    load: WalkingLoad | None = None,
+    rule: str = "worst",
+    duration: str | float = "auto",
+    step_tolerance: float = 1e-3,
+    samples_per_cycle: int = 24,
+    search_samples_per_cycle: int = 12,
+    tail_tol: float = 1e-3,
+    workers: int | None = None,
+) -> PseudoForceSpectrum:
+    """Pseudo-force response spectrum of a stationary walker (paper, Section 2.5, Fig. 3).
+
+    Parameters
+    ----------
+    frequencies : array of float, optional
+        GSDF natural frequencies (Hz); default 1-10 Hz by 0.01 Hz.
+    damping_ratios : array of float
+        Damping ratios (-); default 0.5, 1, 2, 3 and 5 %.
+    load : WalkingLoad, optional
+        Walking load; default :func:`footcheck.loads.walking.murray_table2` (P = 700 N).
+    rule : {"worst", "resonant"}
+        Step frequency: the worst over the walking range, or ``f1 / i`` of
+        :func:`footcheck.loads.step_frequency.resonant_step_frequency`.
+    duration : {"auto", "steady"} or float
+        Load duration from rest: ``auto`` = ``ln(1000) / (zeta omega)`` (transient decayed
+        to 0.1 %), ``steady`` = steady-state peak without the start-up, or seconds.
+    step_tolerance : float
+        Resolution of the worst step frequency (Hz).
+    samples_per_cycle, tail_tol : see :func:`footcheck.spectrum.kernel.periodic_peak`.
+        ``samples_per_cycle`` is used for the final ordinate at the worst step frequency.
+    search_samples_per_cycle : int
+        Phase sampling while searching the worst step frequency (one polished phase
+        instead of three).
+    workers : int, optional
+        Threads (default: up to 2, the numpy kernels release the GIL).
+
+    Returns
+    -------
+    PseudoForceSpectrum
+    """
+    f, z = check_grid(DEFAULT_FREQUENCIES if frequencies is None else frequencies,
+                      damping_ratios)
+    check_rule(rule)
+    load = murray_table2() if load is None else load
+    if not step_tolerance > 0:
+        raise SpectrumError(f"step_tolerance must be positive, got {step_tolerance} Hz")
+    zz, ff = np.meshgrid(z, f, indexing="ij")
+    freq, zeta = ff.ravel(), zz.ravel()
+    omega = TWO_PI * freq
+    dur = _duration_of(duration, omega, zeta)
+    n_pts = freq.size
+    workers = workers or min(2, max(1, n_pts // 200))
+
+    def solve(part: np.ndarray):
+        final = stationary_evaluator(omega[part], zeta[part], dur[part], load,
+                                     samples_per_cycle=samples_per_cycle, tail_tol=tail_tol)
+        rows = np.arange(part.size)
+        if rule == "worst":
+            search = stationary_evaluator(omega[part], zeta[part], dur[part], load,
+                                          samples_per_cycle=search_samples_per_cycle,
+                                          tail_tol=tail_tol, n_polish=1)
+            fs, peak, _ = worst_step_frequency(search, freq[part], load,
+                                               step_tolerance=step_tolerance)
+            fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
+            return fs, peak, _governing(c, load)
+        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
+        fs = np.array([ch.step_frequency for ch in choice])
+        peak, _, _ = final(rows, fs)
+        return fs, peak, np.array([ch.harmonic.order for ch in choice])
+
+    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
+    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
+        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
+    shape = (z.size, f.size)
+    return PseudoForceSpectrum(
+        frequencies=f,
+        damping_ratios=z,
+        pseudo_force=peak_all.reshape(shape),
+        step_frequency=fs_all.reshape(shape),
+        harmonic=harm_all.reshape(shape),
+        load=load,
+        rule=rule,
+        duration=duration,
+        step_tolerance=step_tolerance,
+    )

@@ -1,0 +1,356 @@
+"""Vectorised closed-form peak acceleration of many unit-mass oscillators started from rest.
+
+Every quantity here is per unit generalised mass, so an acceleration (m/s^2 per kg of
+GSDF mass) *is* the pseudo force of the paper's Eq. (4) in newtons. Arrays of length
+``n`` ("items") carry one (frequency, damping ratio, step frequency) combination each.
+
+Equation of motion of item ``r`` (unit mass)::
+
+    x'' + 2 zeta omega x' + omega^2 x = Re sum_j F_j exp(i W_j t),   x(0) = x'(0) = 0
+
+Exact solution (the vectorised form of :class:`footcheck.dynamics.sdof.ClosedFormResponse`)::
+
+    a(t) = Re sum_j c_j exp(i W_j t) + Re(B exp(lambda t)),   lambda = -zeta omega + i omega_d
+    c_j  = -W_j^2 F_j / (omega^2 - W_j^2 + 2 i zeta omega W_j)
+
+with ``B = lambda^2 (C1 - i C2)`` the free vibration that cancels the steady state's
+displacement and velocity at t = 0.
+
+Stroboscopic form. For a force whose components are multiples of the step frequency
+(period ``tau = 1/f_s``), write ``t = n tau + s`` with ``0 <= s < tau``::
+
+    a(n tau + s) = p(s) + Re(b(s) z^n),   p(s) = a_p(s),  b(s) = B exp(lambda s),
+    z = exp(lambda tau) = rho exp(i phi),  rho = exp(-q),  q = zeta omega tau.
+
+For a fixed phase ``s`` the response seen once per step period is a constant plus a
+damped rotating phasor. When the phasor turns slowly (``|phi|`` small: the natural
+frequency is close to a multiple of ``f_s``, i.e. near resonance, where the transient
+lasts longest) its extremes over ``n`` are found analytically: the continuous envelope
+``exp(-q x) cos(x phi + beta)`` has its largest crest first, at a closed-form ``x1``, so
+the discrete maximum over ``n`` in ``[0, N]`` is at ``0``, ``N``, ``floor(x1)`` or
+``floor(x1) + 1``. Otherwise (fast beat) ``n`` is scanned directly in chunks until the
+rigorous tail bound ``|a(t)| <= S + |B| rho^n`` (``S`` = steady-state peak) cannot exceed
+the peak found so far by more than ``tail_tol``. The best sample of each item is finally
+polished by Newton steps on ``a'(t) = 0`` of the exact closed form.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+TWO_PI = 2.0 * np.pi
+
+#: slow-beat (analytic) branch is used when |phi| <= this (rad per step period)
+SLOW_PHI = 0.5
+
+
+def modal_coefficients(
+    omega: np.ndarray, zeta: np.ndarray, w: np.ndarray, force: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Steady-state acceleration coefficients and free-vibration term, unit mass, from rest.
+
+    Parameters
+    ----------
+    omega, zeta : (n,) arrays
+        Natural circular frequency (rad/s) and damping ratio (-).
+    w : (n, k) array
+        Circular frequencies of the force components (rad/s).
+    force : (n, k) or (k,) complex array
+        Complex amplitudes ``F_j = A_j exp(i theta_j)`` (N per kg of mass, i.e. m/s^2).
+
+    Returns
+    -------
+    c : (n, k) complex
+        Acceleration coefficients of the steady state.
+    b : (n,) complex
+        Coefficient ``B`` of the free vibration ``Re(B exp(lambda t))`` in the acceleration.
+    lam : (n,) complex
+        ``-zeta omega + i omega_d``.
+    """
+    om = omega[:, None]
+    x = force / (om**2 - w**2 + 2j * zeta[:, None] * om * w)  # displacement coefficients
+    c = -(w**2) * x
+    x0 = np.real(x.sum(axis=1))
+    v0 = np.real((1j * w * x).sum(axis=1))
+    zw = zeta * omega
+    wd = omega * np.sqrt(1.0 - zeta**2)
+    c1 = -x0
+    c2 = (-v0 + zw * c1) / wd
+    lam = -zw + 1j * wd
+    return c, lam**2 * (c1 - 1j * c2), lam
+
+
+def acceleration_derivatives(
+    t: np.ndarray, c: np.ndarray, w: np.ndarray, b: np.ndarray, lam: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Acceleration and its first two time derivatives at one time ``t[r]`` per item."""
+    e = c * np.exp(1j * w * t[:, None])
+    h = b * np.exp(lam * t)
+    a0 = np.real(e.sum(axis=1) + h)
+    a1 = np.real((1j * w * e).sum(axis=1) + lam * h)
+    a2 = np.real((-(w**2) * e).sum(axis=1) + lam**2 * h)
+    return a0, a1, a2
+
+
+def polish(
+    t: np.ndarray,
+    c: np.ndarray,
+    w: np.ndarray,
+    b: np.ndarray,
+    lam: np.ndarray,
+    step: np.ndarray,
+    t_max: np.ndarray,
+    n_iter: int = 3,
+) -> np.ndarray:
+    """Largest ``|a|`` found by Newton steps on ``a'(t) = 0`` from the sample time ``t``.
+
+    Each step is limited to ``step`` (the sampling interval) and to ``[0, t_max]``; only
+    improvements are kept, so the result is never below ``|a(t)|``.
+    """
+    a0, a1, a2 = acceleration_derivatives(t, c, w, b, lam)
+    best = np.abs(a0)
+    tt = t.copy()
+    for _ in range(n_iter):
+        sgn = np.sign(a0)
+        concave = sgn * a2 < 0
+        dt = np.where(concave, -a1 / np.where(concave, a2, 1.0), 0.0)
+        dt = np.clip(dt, -step, step)
+        tt = np.clip(tt + dt, 0.0, t_max)
+        a0, a1, a2 = acceleration_derivatives(tt, c, w, b, lam)
+        best = np.maximum(best, np.abs(a0))
+    return best
+
+
+def _slow_extreme(p, amp, beta, q, phi, n_max):
+    """max over integer n in [0, n_max] of |p + amp exp(-q n) cos(n phi + beta)|, slow phasor.
+
+    Arrays (m, M) for ``p, amp, beta, n_max``; (m, 1) for ``q, phi``. The candidates are
+    ``0``, ``n_max`` and the integers either side of the first crest of the envelope
+    ``exp(-q x) cos(x phi + beta)`` and of its negative. Returns (values, n).
+    """
+    sg = np.where(phi >= 0.0, 1.0, -1.0)
+    aphi = np.maximum(np.abs(phi), 1e-300)
+    theta0 = np.arctan2(phi, q) - sg * (np.pi / 2)  # phase of the envelope's crests
+    cands = [np.zeros_like(n_max), n_max]
+    for shift in (0.0, np.pi):
+        f1 = np.floor(np.mod(sg * (theta0 - beta - shift), TWO_PI) / aphi)
+        cands += [np.minimum(f1, n_max), np.minimum(f1 + 1.0, n_max)]
+    nn = np.stack(cands)  # (6, m, M)
+    v = np.abs(p + amp * np.exp(-q * nn) * np.cos(nn * phi + beta))
+    k = np.argmax(v, axis=0)
+    return np.take_along_axis(v, k[None], axis=0)[0], np.take_along_axis(nn, k[None], axis=0)[0]
+
+
+def _top_local_maxima(v: np.ndarray, k: int) -> list[np.ndarray]:
+    """Column indices of the ``k`` largest local maxima (cyclic) of each row of ``v``."""
+    left, right = np.roll(v, 1, axis=1), np.roll(v, -1, axis=1)
+    lm = np.where((v >= left) & (v >= right), v, -np.inf)
+    k = min(k, v.shape[1])
+    idx = np.argpartition(-lm, k - 1, axis=1)[:, :k]
+    # a row with fewer than k local maxima repeats its global maximum
+    top = np.argmax(v, axis=1)
+    ok = np.take_along_axis(lm, idx, axis=1) > -np.inf
+    return [np.where(ok[:, r], idx[:, r], top) for r in range(k)]
+
+
+def periodic_peak(
+    omega: np.ndarray,
+    zeta: np.ndarray,
+    fs: np.ndarray,
+    duration: np.ndarray,
+    orders: np.ndarray,
+    force: np.ndarray,
+    *,
+    floor: np.ndarray | None = None,
+    samples_per_cycle: int = 24,
+    tail_tol: float = 1e-3,
+    chunk: int = 16,
+    n_polish: int = 3,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Peak ``|a|`` over ``[0, duration]`` from rest under a force periodic in ``1/f_s``.
+
+    Parameters
+    ----------
+    omega, zeta, fs, duration : (n,) arrays
+        Natural circular frequency (rad/s), damping ratio, step frequency (Hz) and load
+        duration (s; ``inf`` gives the steady-state peak alone).
+    orders : (k,) array
+        Harmonic orders; component ``j`` acts at ``orders[j] * f_s``.
+    force : (k,) complex array
+        ``A_j exp(i phi_j)`` per unit mass (N/kg).
+    floor : (n,) array, optional
+        Items whose upper bound ``S + |B|`` is below ``floor`` are not resolved: their
+        "peak" is that upper bound (used by the step-frequency search to skip step
+        frequencies that cannot be the worst).
+    samples_per_cycle : int
+        Phase samples per cycle of the fastest of ``max(order) f_s`` and ``f_d``.
+    tail_tol : float
+        Relative tolerance of the fast-beat tail bound.
+
+    Returns
+    -------
+    peak : (n,) array
+        Peak |acceleration| (per unit mass: the pseudo force, N).
+    steady : (n,) array
+        Steady-state peak |acceleration|.
+    c : (n, k) complex
+        Steady-state acceleration coefficients (for the governing harmonic).
+    """
+    w = TWO_PI * fs[:, None] * orders[None, :]
+    c, bcoef, lam = modal_coefficients(omega, zeta, w, force)
+    tau = 1.0 / fs
+    ratio = max(float(orders.max()), float(np.max(omega / (TWO_PI * fs))))
+    m = int(samples_per_cycle * np.ceil(ratio))
+    u = np.arange(m) / m
+    # steady state on the phase grid, then Newton polish
+    e = np.exp(1j * TWO_PI * np.outer(orders, u))  # (k, m)
+    p = np.zeros((omega.size, m))  # (n, m); explicit sum: no BLAS threads for k = 4
+    for k in range(orders.size):
+        p += np.real(c[:, k, None] * e[k])
+    j = np.argmax(np.abs(p), axis=1)
+    zero = np.zeros(omega.size, dtype=complex)
+    steady = polish(u[j] * tau, c, w, zero, lam, tau / m, np.full(omega.size, np.inf))
+    if np.all(np.isinf(duration)):
+        return steady, steady, c
+    reach = np.abs(bcoef)
+    peak = steady * (1.0 + 1e-6) + reach  # upper bound for every t
+    todo = np.ones(omega.size, dtype=bool) if floor is None else peak > floor
+    if not todo.any():
+        return peak, steady, c
+    i = np.flatnonzero(todo)
+    peak[i] = _transient_peak(
+        p[i], steady[i], c[i], w[i], bcoef[i], lam[i], tau[i], duration[i], u,
+        tail_tol=tail_tol, chunk=chunk, n_polish=n_polish,
+    )
+    return peak, steady, c
+
+
+def _transient_peak(p, steady, c, w, bcoef, lam, tau, duration, u, *, tail_tol, chunk, n_polish):
+    n, m = p.shape
+    lam_tau = lam * tau
+    q = -lam_tau.real
+    phi = np.angle(np.exp(1j * lam_tau.imag))  # wrapped to (-pi, pi]
+    # b(s) = B exp(lambda s): modulus |B| exp(-zeta omega s), argument arg B + omega_d s
+    amp = np.abs(bcoef)[:, None] * np.exp(np.outer(-q, u))  # (n, m)
+    beta = np.angle(bcoef)[:, None] + np.outer(lam_tau.imag, u)
+    n_max = np.floor(duration[:, None] / tau[:, None] - u[None, :])
+    valid = n_max >= 0
+    n_max = np.maximum(n_max, 0.0)
+    best = np.full((n, m), -np.inf)  # max over n of |a(n tau + s_j)|
+    best_n = np.zeros((n, m))
+
+    slow = (np.abs(phi) <= SLOW_PHI) & (TWO_PI * q / np.maximum(np.abs(phi), 1e-300)
+                                        >= (q**2 + phi**2) / 4)
+    if slow.any():
+        i = np.flatnonzero(slow)
+        v, nn = _slow_extreme(p[i], amp[i], beta[i], q[i, None], phi[i, None], n_max[i])
+        best[i] = np.where(valid[i], v, -np.inf)
+        best_n[i] = nn
+
+    active = np.flatnonzero(~slow)
+    n0 = 0
+    reach = np.abs(bcoef)
+    br, bi = amp * np.cos(beta), amp * np.sin(beta)
+    while active.size:
+        nn = n0 + np.arange(chunk, dtype=float)
+        decay = np.exp(-q[active, None] * nn[None, :])
+        ang = phi[active, None] * nn[None, :]
+        zr, zi = decay * np.cos(ang), decay * np.sin(ang)  # (a, chunk)
+        vals = np.abs(p[active, :, None] + br[active, :, None] * zr[:, None, :]
+                      - bi[active, :, None] * zi[:, None, :])
+        ok = valid[active, :, None] & (nn[None, None, :] <= n_max[active, :, None])
+        vals[~ok] = -np.inf
+        k = np.argmax(vals, axis=2)
+        got = np.take_along_axis(vals, k[:, :, None], axis=2)[:, :, 0]
+        better = got > best[active]
+        best[active] = np.where(better, got, best[active])
+        best_n[active] = np.where(better, nn[k], best_n[active])
+        n0 += chunk
+        bound = steady[active] + reach[active] * np.exp(-q[active] * n0)
+        done = (bound <= best[active].max(axis=1) * (1.0 + tail_tol)) | (
+            n0 > n_max[active].max(axis=1)
+        )
+        active = active[~done]
+
+    peak = best.max(axis=1)
+    rows = np.arange(n)
+    # the lobes of neighbouring periods are nearly equal near a beat crest: polish the
+    # best sample's period and its two neighbours at each of the best phases
+    for jj in _top_local_maxima(best, n_polish):
+        for dn in (-1.0, 0.0, 1.0):
+            nj = np.clip(best_n[rows, jj] + dn, 0.0, n_max[rows, jj])
+            t0 = (nj + u[jj]) * tau
+            peak = np.maximum(peak, polish(t0, c, w, bcoef, lam, tau / m, duration))
+    return peak
+
+
+def modulated_peak(
+    omega: np.ndarray,
+    zeta: np.ndarray,
+    fs: np.ndarray,
+    duration: np.ndarray,
+    orders: np.ndarray,
+    w: np.ndarray,
+    force: np.ndarray,
+    *,
+    floor: np.ndarray | None = None,
+    samples_per_cycle: int = 24,
+    n_polish: int = 3,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Peak ``|a|`` over ``[0, duration]`` from rest under a sine-modulated harmonic sum.
+
+    The moving walker's GSDF force ``F(t) sin(Omega t)`` (paper, Table 5) has components
+    at ``i W + Omega`` (first ``k`` columns of ``w``/``force``, from
+    :meth:`footcheck.dynamics.sdof.HarmonicForce.sine_modulated`) and ``i W - Omega``
+    (last ``k`` columns). It is not periodic, but on the stroboscopic grid
+    ``t = n tau + s`` every ``i W`` term returns to its phase, so::
+
+        a(n tau + s) = Re(P+(s) r^n + P-(s) conj(r)^n + b(s) z^n),  r = exp(i Omega tau)
+
+    with ``P+-(s) = sum_i c_i+- exp(i (i W +- Omega) s)``: three phasors per phase ``s``,
+    advanced period by period up to the end of the window (the crossing time; no tail).
+    ``floor`` skips items whose bound ``sum |c| + |B|`` cannot reach it (peak ``-inf``).
+
+    Returns
+    -------
+    peak, bound, c : (n,), (n,), (n, 2k)
+        Peak |a|, the upper bound ``sum |c| + |B|`` and the steady coefficients.
+    """
+    c_all, b_all, lam_all = modal_coefficients(omega, zeta, w, force)
+    bound = np.abs(c_all).sum(axis=1) + np.abs(b_all)
+    peak = np.full(omega.size, -np.inf)
+    todo = np.ones(omega.size, dtype=bool) if floor is None else bound > floor
+    if not todo.any():
+        return peak, bound, c_all
+    i = np.flatnonzero(todo)
+    c, bcoef, lam, w = c_all[i], b_all[i], lam_all[i], w[i]
+    tau, dur = 1.0 / fs[i], duration[i]
+    n, k = i.size, orders.size
+    ratio = max(float(orders.max()), float(np.max(omega[i] * tau / TWO_PI)))
+    m = int(samples_per_cycle * np.ceil(ratio))
+    s = np.arange(m)[None, :] / m * tau[:, None]  # (n, m)
+    pp = np.einsum("nk,nkm->nm", c[:, :k], np.exp(1j * w[:, :k, None] * s[:, None, :]))
+    pm = np.einsum("nk,nkm->nm", c[:, k:], np.exp(1j * w[:, k:, None] * s[:, None, :]))
+    omega_m = 0.5 * (w[:, 0] - w[:, k])  # Omega, from the first harmonic's pair
+    r = np.exp(1j * omega_m * tau)[:, None]
+    bs = bcoef[:, None] * np.exp(lam[:, None] * s)
+    zb = np.exp(lam * tau)[:, None]
+    n_max = np.floor((dur[:, None] - s) / tau[:, None])
+    best = np.full((n, m), -np.inf)
+    best_n = np.zeros((n, m))
+    for step in range(int(n_max.max()) + 1):
+        val = np.abs(np.real(pp + pm + bs))
+        val[step > n_max] = -np.inf
+        better = val > best
+        best = np.where(better, val, best)
+        best_n = np.where(better, step, best_n)
+        pp, pm, bs = pp * r, pm * np.conj(r), bs * zb
+    out = best.max(axis=1)
+    rows = np.arange(n)
+    for jj in _top_local_maxima(best, n_polish):
+        for dn in (-1.0, 0.0, 1.0):
+            nj = np.clip(best_n[rows, jj] + dn, 0.0, np.maximum(n_max[rows, jj], 0.0))
+            t0 = nj * tau + s[rows, jj]
+            out = np.maximum(out, polish(t0, c, w, bcoef, lam, tau / m, dur))
+    peak[i] = out
+    return peak, bound, c_all
