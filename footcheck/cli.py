@@ -156,6 +156,9 @@ def _root(
 
 def main() -> None:
     """Console-script entry point: usage errors become one line on stderr and exit 2."""
+    # footcheck's matrices are small: BLAS threads only add overhead (set before numpy loads)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     try:
         code = app(standalone_mode=False)
     except typer.Exit as exc:

@@ -7,7 +7,7 @@ every modelling choice the spec leaves unset (docs/modelling-choices.md).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from footcheck.criteria.limits import CRITERIA, Criterion, user_limit
 from footcheck.fe.beam import BeamModel, DistributedMass, PointMass, Segment, Span
@@ -88,6 +88,23 @@ class Options:
     integrator: str  # "exact" | "newmark"
     time_step: str | float  # "auto" | s
     keep_history: bool = True
+    load_position: str | float = "auto"  # "auto" | m
+    response_points: str | tuple[float, ...] = "auto"  # "auto" | m
+    mdf: MdfOptions = field(default_factory=lambda: MdfOptions())
+
+
+@dataclass(frozen=True)
+class MdfOptions:
+    """Finite-element (MDF) options; see docs/method-mdf.md."""
+
+    startup: str = "cutoff"
+    ramp_time: float = 1.0  # s
+    mass_matrix: str = "consistent"
+    tolerance: float = 1e-3
+    start_elements: int = 4
+    max_elements: int = 256
+    search_elements: int = 16
+    cutoff_frequency: str | float = "auto"
 
 
 @dataclass(frozen=True)
@@ -110,30 +127,41 @@ def _criterion(ref: str | UserCriterion) -> Criterion:
     return CRITERIA[ref]
 
 
-def _or(a: float | None, b: float | None) -> float:
-    out = a if a is not None else b
-    assert out is not None  # guaranteed by BridgeSpec validation
-    return out
+def _first(*values: float | None) -> float:
+    """The first value that is given."""
+    for v in values:
+        if v is not None:
+            return v
+    raise ValueError("a section value is missing (E, I or mass)")
 
 
 def build_bridge(b: BridgeSpec) -> Bridge:
-    """The beam model of a validated bridge spec (span values fall back on the bridge's)."""
-    spans = tuple(Span(s.length, _or(s.flexural_stiffness, b.flexural_stiffness),
-                       _or(s.mass, b.mass)) for s in b.span_list())
+    """The beam model of a validated bridge spec (span values fall back on the bridge's).
+
+    A segment's missing values come from the span its start lies in, then the bridge.
+    """
+    raw = b.span_list()
+    spans = tuple(Span(s.length, s.stiffness_over(b), s.mass_over(b)) for s in raw)  # type: ignore[arg-type]
     ends = [0.0]
     for s in spans:
         ends.append(ends[-1] + s.length)
 
-    def at(x: float) -> Span:
-        k = max(0, min(len(spans) - 1, sum(e <= x for e in ends[1:-1])))
-        return spans[k]
+    def span_index(x: float) -> int:
+        return max(0, min(len(spans) - 1, sum(e <= x for e in ends[1:-1])))
 
-    segments = tuple(Segment(g.start, g.end, _or(g.flexural_stiffness, at(g.start).flexural_stiffness),
-                             _or(g.mass, at(g.start).mass_per_length)) for g in b.segments)
+    segments = []
+    for g in b.segments:
+        k = span_index(g.start)
+        if g.EI is None and g.E is None and g.I is None:
+            ei = spans[k].flexural_stiffness
+        else:
+            ei = g.EI if g.EI is not None else (
+                _first(g.E, raw[k].E, b.E) * _first(g.I, raw[k].I, b.I))
+        segments.append(Segment(g.start, g.end, ei, _first(g.mass, spans[k].mass_per_length)))
     added = tuple(DistributedMass(a.start, ends[-1] if a.end is None else a.end, a.mass)
                   for a in b.added_masses)
     points = tuple(PointMass(p.at, p.mass) for p in b.point_masses)
-    beam = BeamModel(spans, tuple(b.support_list()), segments, added, points)
+    beam = BeamModel(spans, tuple(b.support_list()), tuple(segments), added, points)
     return Bridge(beam, b.damping, tuple(b.mode_damping or ()))
 
 
@@ -150,7 +178,10 @@ def build_problem(spec: Spec) -> Problem:
     chosen = PRESETS[a.preset] | {
         k: v for k, v in a.model_dump().items() if v is not None and k in PRESETS[a.preset]
     }
-    options = Options(preset=a.preset, keep_history=a.keep_history, **chosen)  # type: ignore[arg-type]
+    points = a.response_points if isinstance(a.response_points, str) else tuple(a.response_points)
+    options = Options(preset=a.preset, keep_history=a.keep_history,  # type: ignore[arg-type]
+                      load_position=a.load_position, response_points=points,
+                      mdf=MdfOptions(**a.mdf.model_dump()), **chosen)
     speeds = SpeedTable(
         tuple(s.step_frequency for s in p.speed_table),
         tuple(s.speed for s in p.speed_table),

@@ -31,10 +31,21 @@ class AllenMurraySolver:
 
     def solve(self, problem: Problem, load_case: str) -> MethodResult:
         b = problem.bridge
-        f1 = natural_frequency_ss(b.span, b.flexural_stiffness, b.mass)
+        if b.is_simple_span:
+            f1 = natural_frequency_ss(b.span, b.flexural_stiffness, b.mass)
+            mass, mass_note = b.total_mass, ()
+        else:
+            from footcheck.fe.modal import modal_gsdf
+            from footcheck.solvers.layout import first_modes, stations
+
+            basis = first_modes(b.beam, 64)
+            g = modal_gsdf(basis, stations(problem).position)
+            f1, mass = float(basis.frequencies[0]), 2.0 * g.mass
+            mass_note = ("M = 2 x modal mass of the FE first mode at the walker "
+                         "(equals m L for a simple span)",)
         choice = resonant_step_frequency(f1, problem.load)
         p_i = problem.load.amplitude(choice.harmonic)
-        a = allen_murray_acceleration(p_i, b.total_mass, b.damping)
+        a = allen_murray_acceleration(p_i, mass, b.damping)
         return MethodResult(
             method=self.name,
             load_case=load_case,
@@ -42,9 +53,10 @@ class AllenMurraySolver:
             step_frequency_hz=choice.step_frequency,
             harmonic=choice.harmonic.order,
             peak_acceleration=a,
-            details={"force_amplitude_n": p_i, "total_mass_kg": b.total_mass,
+            details={"force_amplitude_n": p_i, "total_mass_kg": mass,
                      "harmonic_range_contains_f1": choice.in_range},
             assumptions=("resonant harmonic only, steady state, stationary walker (paper, Eq. 3)",)
+            + mass_note
             + (() if choice.in_range else
                (f"no harmonic range contains f1 = {f1:.2f} Hz: nearest used",)),
         )

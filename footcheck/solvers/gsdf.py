@@ -11,6 +11,12 @@ The mid-span acceleration equals the generalised acceleration (psi(L/2) = 1). Th
 walker starts on a bridge at rest. Valid while the first mode governs the response:
 a simply supported uniform span whose higher modes are well above the load harmonics
 (paper, Section 2.4).
+
+Any other layout (continuous spans, cantilevers, varying section, added masses) uses
+the generalised SDF of the finite-element first mode instead: modal mass
+``m_bar = 1 / phi_1(x_r)^2`` for the mass-normalised mode, shape ``phi_1 / phi_1(x_r)``
+(:func:`footcheck.fe.modal.modal_gsdf`), solved as the FE modal response with one mode.
+For a simply supported uniform span this reduces to the sin-shape model above.
 """
 
 from __future__ import annotations
@@ -64,6 +70,12 @@ class GsdfSolver:
     load_cases = ("stationary", "moving")
 
     def solve(self, problem: Problem, load_case: str) -> MethodResult:
+        if not problem.bridge.is_simple_span:
+            from footcheck.solvers.mdf import fe_solve
+
+            return fe_solve(problem, load_case, name=self.name, n_modes=1, assumptions=(
+                "GSDF from the FE first mode (modal mass and shape), not the sin shape",
+                "first mode only; walker starts on a bridge at rest"))
         osc = gsdf_oscillator(problem)
         f1 = osc.omega / (2 * math.pi)
         opts = problem.options

@@ -9,9 +9,11 @@ from __future__ import annotations
 from footcheck.solvers.allen_murray import AllenMurraySolver
 from footcheck.solvers.base import Solver
 from footcheck.solvers.gsdf import GsdfSolver
+from footcheck.solvers.mdf import MdfSolver
 
 SOLVERS: dict[str, Solver] = {
     "gsdf": GsdfSolver(),
+    "mdf": MdfSolver(),
     "allen-murray": AllenMurraySolver(),
 }
 

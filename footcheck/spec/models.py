@@ -90,16 +90,21 @@ class _Section(Strict):
     @model_validator(mode="after")
     def _stiffness_given_once(self):
         if self.EI is not None and (self.E is not None or self.I is not None):
-            raise ValueError("give either EI or both E and I, not both")
-        if (self.E is None) != (self.I is None):
-            raise ValueError("E and I go together: give both, or give EI")
+            raise ValueError("give either EI or E and I, not both")
         return self
 
-    @property
-    def flexural_stiffness(self) -> float | None:
+    def stiffness_over(self, base: _Section) -> float | None:
+        """E*I of this section, taking E or I (or EI) from ``base`` where not given here."""
         if self.EI is not None:
             return self.EI
-        return self.E * self.I if self.E is not None and self.I is not None else None
+        if self.E is None and self.I is None and base.EI is not None:
+            return base.EI
+        e = self.E if self.E is not None else base.E
+        i = self.I if self.I is not None else base.I
+        return e * i if e is not None and i is not None else None
+
+    def mass_over(self, base: _Section) -> float | None:
+        return self.mass if self.mass is not None else base.mass
 
 
 class SpanSpec(_Section):
@@ -157,12 +162,10 @@ class BridgeSpec(_Section):
             raise ValueError("give the span length as `span` or the list `spans` (one of them)")
         spans = self.span_list()
         for k, sp in enumerate(spans):
-            ei = sp.flexural_stiffness if sp.flexural_stiffness is not None else self.flexural_stiffness
-            m = sp.mass if sp.mass is not None else self.mass
             where = f"span {k + 1}" if len(spans) > 1 else "the span"
-            if ei is None:
+            if sp.stiffness_over(self) is None:
                 raise ValueError(f"flexural stiffness missing for {where}: give E and I, or EI")
-            if m is None:
+            if sp.mass_over(self) is None:
                 raise ValueError(f"mass per unit length missing for {where}: give mass")
         if self.supports is not None:
             n = len(spans) + 1
@@ -250,6 +253,22 @@ def _positive_if_number(v: str | float) -> str | float:
 Pos_or_rule = AfterValidator(_positive_if_number)
 
 
+class MdfSpec(Strict):
+    """Options of the finite-element (MDF) method (docs/method-mdf.md)."""
+
+    startup: Literal["cutoff", "ramp", "none"] = "cutoff"
+    ramp_time: Duration = 1.0
+    mass_matrix: Literal["consistent", "lumped"] = "consistent"
+    tolerance: Annotated[float, _quantity(u.RATIO), Pos] = 1e-3
+    start_elements: int = Field(4, ge=1, le=256, description="elements per span, first mesh")
+    max_elements: int = Field(256, ge=2, le=4096)
+    search_elements: int = Field(16, ge=2, le=256,
+                                 description="elements per span for the worst f_s search")
+    cutoff_frequency: Annotated[
+        str | float, _choice_or_quantity(("auto",), u.FREQUENCY, "15 Hz"), Pos_or_rule
+    ] = "auto"
+
+
 class AnalysisSpec(Strict):
     """Modelling choices. ``preset: paper`` fills every unset choice with the paper's.
 
@@ -271,6 +290,12 @@ class AnalysisSpec(Strict):
         str | float, _choice_or_quantity(("auto",), u.TIME, "0.001 s"), Pos_or_rule
     ] | None = None
     keep_history: bool = True
+    load_position: Annotated[
+        str | float, _choice_or_quantity(("auto",), u.LENGTH, "15 m"), Pos_or_rule
+    ] = "auto"
+    response_points: Literal["auto"] | list[
+        Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]] = "auto"
+    mdf: MdfSpec = Field(default_factory=MdfSpec)
 
 
 class UserCriterion(Strict):

@@ -128,7 +128,7 @@ def test_json_report_matches_the_schema(cli, validator, case: Path) -> None:
 
 
 def test_json_report_of_a_paper_bridge_with_history(cli, validator) -> None:
-    """Both methods, both load cases, three criteria and the time histories."""
+    """Every method, both load cases, three criteria and the time histories."""
     r = cli("analyse", "--format", "json", "--history", PAPER_30M)
     assert (r.code, r.err) == (0, "")
     report = json.loads(r.out)
@@ -136,7 +136,8 @@ def test_json_report_of_a_paper_bridge_with_history(cli, validator) -> None:
     (bridge,) = report["bridges"]
     assert bridge["name"] == "Paper footbridge, 30 m span"
     assert {(x["method"], x["load_case"]) for x in bridge["results"]} == {
-        ("gsdf", "stationary"), ("gsdf", "moving"), ("allen-murray", "stationary")}
+        ("gsdf", "stationary"), ("gsdf", "moving"), ("mdf", "stationary"), ("mdf", "moving"),
+        ("allen-murray", "stationary")}
     assert [c["criterion"] for c in bridge["checks"]] == ["en1990", "setra:max", "hivoss:CL1"]
     assert all("history" in x for x in bridge["results"] if x["method"] == "gsdf")
     for c in bridge["checks"]:

@@ -54,7 +54,7 @@ def test_continuous_spans_with_overrides():
          "  supports: [free, free, fixed]", "bridge:", "first or last"),
         ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [roller, free]",
          "bridge:", "mechanism"),
-        ("  span: 30 m\n  E: 205 GPa\n  mass: 1000\n  damping: 0.01", "bridge:", "E and I go"),
+        ("  span: 30 m\n  E: 205 GPa\n  mass: 1000\n  damping: 0.01", "bridge:", "stiffness missing"),
         ("  span: 30 m\n  mass: 1000\n  damping: 0.01", "bridge:", "stiffness missing"),
         ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [pinned, hinge]",
          "t.yaml:7:22: error: bridge.supports.1:", "Input should be"),

@@ -1,4 +1,4 @@
-# expect: 4:1 bridge give either EI or both E and I, not both
+# expect: 4:1 bridge give either EI or E and I, not both
 # EI given as well as E and I
 name: Paper footbridge, 30 m span
 bridge:

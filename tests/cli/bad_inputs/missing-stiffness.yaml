@@ -1,4 +1,4 @@
-# expect: 4:1 bridge E and I go together
+# expect: 4:1 bridge flexural stiffness missing for the span: give E and I, or EI
 # I given without E
 name: Paper footbridge, 30 m span
 bridge:
