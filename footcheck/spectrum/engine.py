@@ -128,9 +128,18 @@ def stationary_evaluator(
     orders, force = load_arrays(load)
 
     def run(om, ze, fs, du, fl):
-        peak, steady, c = periodic_peak(om, ze, fs, du, orders, force, floor=fl,
-                                        samples_per_cycle=samples_per_cycle, tail_tol=tail_tol,
-                                        n_polish=n_polish)
+        peak, steady, c = periodic_peak(
+            om,
+            ze,
+            fs,
+            du,
+            orders,
+            force,
+            floor=fl,
+            samples_per_cycle=samples_per_cycle,
+            tail_tol=tail_tol,
+            n_polish=n_polish,
+        )
         return np.where(peak > fl, peak, -np.inf), steady, c
 
     def evaluate(point: np.ndarray, fs: np.ndarray, floor: np.ndarray | float = -np.inf):
@@ -193,8 +202,11 @@ def worst_step_frequency(
     offsets = np.array([-2, -1, 1, 2]) / 4.0
     for r in range(min(n_brackets, n_c)):
         # a runner-up bracket is zoomed only where it is within `bracket_gap` of the best
-        sel = rows if r == 0 else np.flatnonzero(val[rows, order[:, r]]
-                                                 >= (1.0 - bracket_gap) * best_v)
+        sel = (
+            rows
+            if r == 0
+            else np.flatnonzero(val[rows, order[:, r]] >= (1.0 - bracket_gap) * best_v)
+        )
         x, xv = cand[sel, order[sel, r]], val[sel, order[sel, r]]
         h = (hi - lo) / (n_grid - 1)
         while h > step_tolerance and sel.size:
@@ -239,8 +251,11 @@ def parabolic_polish(
     vert = np.clip(fs + np.clip(shift, -spacing, spacing), lo, hi)[:, None]
     v, c = _try(evaluate, vert, -np.inf)
     gain = v[:, 0] > best_v
-    return (np.where(gain, vert[:, 0], best_fs), np.where(gain, v[:, 0], best_v),
-            np.where(gain[:, None], c[:, 0], best_c))
+    return (
+        np.where(gain, vert[:, 0], best_fs),
+        np.where(gain, v[:, 0], best_v),
+        np.where(gain[:, None], c[:, 0], best_c),
+    )
 
 
 def _try(evaluate: Evaluator, trial: np.ndarray, floor: np.ndarray | float, rows=None):
@@ -310,8 +325,7 @@ def pseudo_force_spectrum(
     -------
     PseudoForceSpectrum
     """
-    f, z = check_grid(DEFAULT_FREQUENCIES if frequencies is None else frequencies,
-                      damping_ratios)
+    f, z = check_grid(DEFAULT_FREQUENCIES if frequencies is None else frequencies, damping_ratios)
     check_rule(rule)
     load = murray_table2() if load is None else load
     if not step_tolerance > 0:
@@ -324,15 +338,28 @@ def pseudo_force_spectrum(
     workers = workers or min(2, max(1, n_pts // 200))
 
     def solve(part: np.ndarray):
-        final = stationary_evaluator(omega[part], zeta[part], dur[part], load,
-                                     samples_per_cycle=samples_per_cycle, tail_tol=tail_tol)
+        final = stationary_evaluator(
+            omega[part],
+            zeta[part],
+            dur[part],
+            load,
+            samples_per_cycle=samples_per_cycle,
+            tail_tol=tail_tol,
+        )
         rows = np.arange(part.size)
         if rule == "worst":
-            search = stationary_evaluator(omega[part], zeta[part], dur[part], load,
-                                          samples_per_cycle=search_samples_per_cycle,
-                                          tail_tol=tail_tol, n_polish=1)
-            fs, peak, _ = worst_step_frequency(search, freq[part], load,
-                                               step_tolerance=step_tolerance)
+            search = stationary_evaluator(
+                omega[part],
+                zeta[part],
+                dur[part],
+                load,
+                samples_per_cycle=search_samples_per_cycle,
+                tail_tol=tail_tol,
+                n_polish=1,
+            )
+            fs, peak, _ = worst_step_frequency(
+                search, freq[part], load, step_tolerance=step_tolerance
+            )
             fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
             return fs, peak, _governing(c, load)
         choice = [resonant_step_frequency(float(x), load) for x in freq[part]]

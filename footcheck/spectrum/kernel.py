@@ -219,8 +219,18 @@ def periodic_peak(
         return peak, steady, c
     i = np.flatnonzero(todo)
     peak[i] = _transient_peak(
-        p[i], steady[i], c[i], w[i], bcoef[i], lam[i], tau[i], duration[i], u,
-        tail_tol=tail_tol, chunk=chunk, n_polish=n_polish,
+        p[i],
+        steady[i],
+        c[i],
+        w[i],
+        bcoef[i],
+        lam[i],
+        tau[i],
+        duration[i],
+        u,
+        tail_tol=tail_tol,
+        chunk=chunk,
+        n_polish=n_polish,
     )
     return peak, steady, c
 
@@ -239,8 +249,9 @@ def _transient_peak(p, steady, c, w, bcoef, lam, tau, duration, u, *, tail_tol, 
     best = np.full((n, m), -np.inf)  # max over n of |a(n tau + s_j)|
     best_n = np.zeros((n, m))
 
-    slow = (np.abs(phi) <= SLOW_PHI) & (TWO_PI * q / np.maximum(np.abs(phi), 1e-300)
-                                        >= (q**2 + phi**2) / 4)
+    slow = (np.abs(phi) <= SLOW_PHI) & (
+        TWO_PI * q / np.maximum(np.abs(phi), 1e-300) >= (q**2 + phi**2) / 4
+    )
     if slow.any():
         i = np.flatnonzero(slow)
         v, nn = _slow_extreme(p[i], amp[i], beta[i], q[i, None], phi[i, None], n_max[i])
@@ -256,8 +267,11 @@ def _transient_peak(p, steady, c, w, bcoef, lam, tau, duration, u, *, tail_tol, 
         decay = np.exp(-q[active, None] * nn[None, :])
         ang = phi[active, None] * nn[None, :]
         zr, zi = decay * np.cos(ang), decay * np.sin(ang)  # (a, chunk)
-        vals = np.abs(p[active, :, None] + br[active, :, None] * zr[:, None, :]
-                      - bi[active, :, None] * zi[:, None, :])
+        vals = np.abs(
+            p[active, :, None]
+            + br[active, :, None] * zr[:, None, :]
+            - bi[active, :, None] * zi[:, None, :]
+        )
         ok = valid[active, :, None] & (nn[None, None, :] <= n_max[active, :, None])
         vals[~ok] = -np.inf
         k = np.argmax(vals, axis=2)

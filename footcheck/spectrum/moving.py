@@ -19,7 +19,13 @@ import numpy as np
 
 from footcheck.dynamics.sdof import HarmonicForce
 from footcheck.loads.step_frequency import resonant_step_frequency
-from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time, murray_table2, murray_table3
+from footcheck.loads.walking import (
+    SpeedTable,
+    WalkingLoad,
+    crossing_time,
+    murray_table2,
+    murray_table3,
+)
 from footcheck.spectrum.engine import (
     DEFAULT_DAMPING,
     DEFAULT_FREQUENCIES,
@@ -75,8 +81,18 @@ def moving_evaluator(
 
     def run(om, ze, fs, fl):
         w, force, t_d = moving_force(load, fs, span, speed)
-        peak, bound, c = modulated_peak(om, ze, fs, t_d, orders, w, force, floor=fl,
-                                        samples_per_cycle=samples_per_cycle, n_polish=n_polish)
+        peak, bound, c = modulated_peak(
+            om,
+            ze,
+            fs,
+            t_d,
+            orders,
+            w,
+            force,
+            floor=fl,
+            samples_per_cycle=samples_per_cycle,
+            n_polish=n_polish,
+        )
         # steady coefficients per harmonic (both sidebands) for the governing harmonic
         return peak, bound, c[:, :k] + c[:, k:]
 
@@ -85,8 +101,7 @@ def moving_evaluator(
         fl = np.broadcast_to(np.asarray(floor, dtype=float), point.shape)
         if np.all(np.isinf(fl) & (fl > 0)):  # bounds only
             w, force, _ = moving_force(load, fs, span, speed)
-            _, bound, c = modulated_peak(om, ze, fs, np.zeros(fs.size), orders, w, force,
-                                         floor=fl)
+            _, bound, c = modulated_peak(om, ze, fs, np.zeros(fs.size), orders, w, force, floor=fl)
             return np.full(point.size, -np.inf), bound, c[:, :k] + c[:, k:]
         key = np.ceil(np.maximum(orders.max(), om / (TWO_PI * fs)))
         return _batched(run, point.size, key, om, ze, fs, fl)
@@ -128,8 +143,7 @@ def moving_pseudo_force_spectrum(
     """
     if not span > 0:
         raise SpectrumError(f"span must be positive, got {span} m")
-    f, z = check_grid(DEFAULT_FREQUENCIES if frequencies is None else frequencies,
-                      damping_ratios)
+    f, z = check_grid(DEFAULT_FREQUENCIES if frequencies is None else frequencies, damping_ratios)
     check_rule(rule)
     load = murray_table2() if load is None else load
     speed = murray_table3() if speed is None else speed
@@ -140,14 +154,23 @@ def moving_pseudo_force_spectrum(
     workers = workers or min(2, max(1, n_pts // 200))
 
     def solve(part: np.ndarray):
-        final = moving_evaluator(omega[part], zeta[part], span, load, speed,
-                                 samples_per_cycle=samples_per_cycle)
+        final = moving_evaluator(
+            omega[part], zeta[part], span, load, speed, samples_per_cycle=samples_per_cycle
+        )
         rows = np.arange(part.size)
         if rule == "worst":
-            search = moving_evaluator(omega[part], zeta[part], span, load, speed,
-                                      samples_per_cycle=search_samples_per_cycle, n_polish=1)
-            fs, peak, _ = worst_step_frequency(search, freq[part], load,
-                                               step_tolerance=step_tolerance)
+            search = moving_evaluator(
+                omega[part],
+                zeta[part],
+                span,
+                load,
+                speed,
+                samples_per_cycle=search_samples_per_cycle,
+                n_polish=1,
+            )
+            fs, peak, _ = worst_step_frequency(
+                search, freq[part], load, step_tolerance=step_tolerance
+            )
             fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
             return fs, peak, _governing(c, load)
         choice = [resonant_step_frequency(float(x), load) for x in freq[part]]

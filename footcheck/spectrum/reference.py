@@ -104,8 +104,17 @@ def reference_pseudo_force(
     lo, hi = load.step_range
 
     def peak(fs: float) -> float:
-        return time_history_peak(frequency, damping, fs, load=load, duration=duration,
-                                 method=method, span=span, speed=speed, **kwargs)
+        return time_history_peak(
+            frequency,
+            damping,
+            fs,
+            load=load,
+            duration=duration,
+            method=method,
+            span=span,
+            speed=speed,
+            **kwargs,
+        )
 
     scan = np.linspace(lo, hi, int(round((hi - lo) / scan_step)) + 1)
     # the exact resonances f/i as well: the crest of a lightly damped resonance is
@@ -114,8 +123,7 @@ def reference_pseudo_force(
     scan = np.unique(np.concatenate([scan, res]))
     vals = [peak(float(x)) for x in scan]
     k = int(np.argmax(vals))
-    fine = np.arange(max(lo, scan[k] - scan_step), min(hi, scan[k] + scan_step) + 1e-12,
-                     fine_step)
+    fine = np.arange(max(lo, scan[k] - scan_step), min(hi, scan[k] + scan_step) + 1e-12, fine_step)
     best_v, best_fs = vals[k], float(scan[k])
     for x in fine:
         v = peak(float(x))

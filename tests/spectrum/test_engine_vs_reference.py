@@ -1,0 +1,90 @@
+"""The engine against a straightforward reference: one closed-form time history per step
+frequency on a fine time grid, brute-force scan of the walking range.
+
+Reference: footcheck.spectrum.reference (ClosedFormResponse sampled 30 times per cycle of
+the fastest component + peak_abs refinement; f_s scanned at 0.01 Hz plus the exact
+resonances f/i, then at 0.001 Hz around the best).
+
+Tolerance 0.5 % (the engine's accuracy target). The two differ only by (a) sampling
+error of the reference (< 1e-4 after refinement) and (b) the step-frequency resolution:
+both resolve f_s to 0.001 Hz, which costs at most (0.0005 i / (zeta f))^2 / 2 of a
+resonance crest (0.2 % for zeta = 0.5 % at f = 1.6 Hz).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator
+from footcheck.loads.walking import murray_table2, murray_table3
+from footcheck.spectrum import auto_duration, moving_pseudo_force_spectrum, pseudo_force_spectrum
+from footcheck.spectrum.engine import load_arrays
+from footcheck.spectrum.kernel import modal_coefficients, periodic_peak
+from footcheck.spectrum.reference import reference_pseudo_force, time_history_peak
+
+POINTS = [
+    (6.71, 0.01),  # detuned third harmonic at the range end: transient overshoot
+    (1.3, 0.005),  # below the walking range, long transient
+    (2.7, 0.005),  # between the first two harmonic ranges
+    (3.78, 0.01),  # second-harmonic resonance (paper's 30 m bridge)
+    (4.6, 0.02),
+    (9.5, 0.05),  # above all ranges: start-up governs
+]
+
+
+@pytest.fixture(scope="module")
+def engine():
+    f = sorted({p[0] for p in POINTS})
+    z = sorted({p[1] for p in POINTS})
+    return pseudo_force_spectrum(f, z)
+
+
+@pytest.mark.parametrize(("f", "zeta"), POINTS)
+def test_engine_matches_brute_force_reference(engine, f, zeta):
+    ref, _ = reference_pseudo_force(f, zeta, samples_per_cycle=30)
+    assert engine.at(f, zeta) == pytest.approx(ref, rel=5e-3)
+
+
+def test_vectorised_closed_form_matches_sdof_closed_form():
+    # modal_coefficients is the vectorised ClosedFormResponse: same a(t) to rounding
+    load = murray_table2()
+    orders, force = load_arrays(load)
+    f, zeta, fs = 4.3, 0.02, 1.93
+    osc = Oscillator(1.0, 2 * math.pi * f, zeta)
+    amp, om, ph = load.components(fs)
+    t = np.linspace(0.0, 7.0, 57)
+    expected = ClosedFormResponse(osc, HarmonicForce(amp, om, ph)).acceleration(t)
+    w = 2 * math.pi * fs * orders[None, :]
+    c, b, lam = modal_coefficients(np.array([osc.omega]), np.array([zeta]), w, force)
+    got = np.real(np.exp(1j * np.outer(t, w[0])) @ c[0] + b[0] * np.exp(lam[0] * t))
+    np.testing.assert_allclose(got, expected, atol=1e-10 * np.abs(expected).max())
+
+
+def test_kernel_peak_matches_dense_time_history():
+    # one step frequency per item, random over the default grid's range
+    rng = np.random.default_rng(7)
+    n = 12
+    f = rng.uniform(1.0, 10.0, n)
+    zeta = rng.choice([0.005, 0.01, 0.02, 0.05], n)
+    fs = rng.uniform(1.6, 2.2, n)
+    omega = 2 * math.pi * f
+    dur = auto_duration(omega, zeta)
+    orders, force = load_arrays(murray_table2())
+    peak, _, _ = periodic_peak(omega, zeta, fs, dur, orders, force)
+    for k in range(n):
+        ref = time_history_peak(f[k], zeta[k], fs[k], samples_per_cycle=30)
+        assert peak[k] == pytest.approx(ref, rel=1e-4)
+
+
+@pytest.mark.parametrize(("span", "f", "zeta"), [(30.0, 3.7809, 0.01), (15.0, 6.7092, 0.01)])
+def test_moving_engine_matches_reference(span, f, zeta):
+    sp = moving_pseudo_force_spectrum(span, [f], [zeta])
+    # the same step frequency: closed-form time history over the crossing
+    ref = time_history_peak(f, zeta, sp.step_frequency[0, 0], span=span, speed=murray_table3())
+    assert sp.pseudo_force[0, 0] == pytest.approx(ref, rel=1e-4)
+    # and the worst step frequency by brute force
+    ref_worst, _ = reference_pseudo_force(
+        f, zeta, span=span, speed=murray_table3(), scan_step=0.02, samples_per_cycle=30
+    )
+    assert sp.pseudo_force[0, 0] == pytest.approx(ref_worst, rel=5e-3)
