@@ -16,7 +16,7 @@ STATUS_STYLE = {"pass": "bold green", "fail": "bold red", "not-required": "dim"}
 
 
 def _results_table(b: BridgeReport) -> Table:
-    t = Table(title="Peak mid-span vertical acceleration", title_justify="left", expand=False)
+    t = Table(title="Peak vertical acceleration (mid-span, or the response points)", title_justify="left", expand=False)
     t.add_column("method")
     t.add_column("load case")
     t.add_column("f_s (Hz)", justify="right")
@@ -32,6 +32,8 @@ def _results_table(b: BridgeReport) -> Table:
             bits.append(f"v {d['walking_speed_m_s']:.3f} m/s, t_d {d['crossing_time_s']:.1f} s")
         if "load_duration_s" in d:
             bits.append(f"load {d['load_duration_s']:.1f} s")
+        if "elements" in d:
+            bits.append(f"{d['elements']} elements, {d['modes']} mode(s), start-up {d['startup']}")
         if "step_frequency_rule" in d:
             bits.append(f"f_s rule {d['step_frequency_rule']}")
         t.add_row(r.method, CASE_LABEL.get(r.load_case, r.load_case),
@@ -58,7 +60,13 @@ def _checks_table(b: BridgeReport) -> Table:
 def _bridge(b: BridgeReport) -> Panel:
     head = Text.assemble(("f₁ = ", ""), (f"{b.natural_frequency_hz:.3f} Hz", "bold"),
                          ("    verdict: ", ""), (b.status.upper(), STATUS_STYLE[b.status]))
-    parts: list = [head, _results_table(b)]
+    parts: list = [head]
+    with_modes = [r for r in b.results if r.details.get("mode_frequencies_hz")]
+    fe = max(with_modes, key=lambda r: len(r.details["mode_frequencies_hz"]), default=None)
+    if fe is not None:
+        freqs = ", ".join(f"{f:.3f}" for f in fe.details["mode_frequencies_hz"])
+        parts.append(Text(f"FE natural frequencies kept ({fe.method}): {freqs} Hz"))
+    parts.append(_results_table(b))
     if b.skipped:
         parts.append(Text("\n".join(f"not run: {s.method} {s.load_case} ({s.reason})"
                                     for s in b.skipped), style="dim"))
