@@ -105,6 +105,8 @@ class MdfOptions:
     max_elements: int = 256
     search_elements: int = 16
     cutoff_frequency: str | float = "auto"
+    cross_check: str = "none"  # "none" | "newmark"
+    cross_check_time_step: float = 1e-3  # s
 
 
 @dataclass(frozen=True)

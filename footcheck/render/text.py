@@ -34,6 +34,9 @@ def _results_table(b: BridgeReport) -> Table:
             bits.append(f"load {d['load_duration_s']:.1f} s")
         if "elements" in d:
             bits.append(f"{d['elements']} elements, {d['modes']} mode(s), start-up {d['startup']}")
+        if "newmark_peak_m_s2" in d:
+            bits.append(f"Newmark check {d['newmark_peak_m_s2']:.4f} m/s² "
+                        f"({100 * d['newmark_difference']:+.2f} %)")
         if "step_frequency_rule" in d:
             bits.append(f"f_s rule {d['step_frequency_rule']}")
         t.add_row(r.method, CASE_LABEL.get(r.load_case, r.load_case),

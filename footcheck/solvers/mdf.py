@@ -10,7 +10,7 @@ step frequency, the stations and the options, and converts the result.
 from __future__ import annotations
 
 from footcheck.fe.modal import default_cutoff_hz
-from footcheck.fe.response import ANALYSES, MdfResult, mdf_response
+from footcheck.fe.response import ANALYSES, MdfResult, mdf_response, newmark_response
 from footcheck.loads.step_frequency import maximise_over_range, resonant_step_frequency
 from footcheck.problem import Problem
 from footcheck.solvers.base import MethodResult, governing_harmonic
@@ -104,12 +104,18 @@ def fe_solve(problem: Problem, load_case: str, *, name: str, n_modes: int | None
     fs = choose_step_frequency(problem, f1, peak)
     r = mdf_response(beam, problem.load, fs, load_case, tol=o.mdf.tolerance,
                      start=o.mdf.start_elements, max_elements_per_span=o.mdf.max_elements, **kw)
+    extra = {"search_elements_per_span": o.mdf.search_elements}
+    if o.mdf.cross_check == "newmark":
+        nm = newmark_response(beam, problem.load, fs, case=load_case,
+                              dt=o.mdf.cross_check_time_step,
+                              elements_per_span=r.elements_per_span, **kw)
+        extra |= {"newmark_peak_m_s2": nm.peak_acceleration, "newmark_time_step_s": nm.dt,
+                  "newmark_difference": nm.peak_acceleration / r.peak_acceleration - 1.0}
     st = stations(problem)
     where = (f"walker at {st.position:g} m ({st.chosen}); " if load_case == "stationary"
              else "walker crosses the whole bridge; ")
     where += f"response at {', '.join(f'{x:g}' for x in st.response_points)} m"
-    return to_method_result(name, load_case, r, problem, f1, assumptions + (where,),
-                            {"search_elements_per_span": o.mdf.search_elements})
+    return to_method_result(name, load_case, r, problem, f1, assumptions + (where,), extra)
 
 
 class MdfSolver:

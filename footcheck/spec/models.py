@@ -267,6 +267,9 @@ class MdfSpec(Strict):
     cutoff_frequency: Annotated[
         str | float, _choice_or_quantity(("auto",), u.FREQUENCY, "15 Hz"), Pos_or_rule
     ] = "auto"
+    cross_check: Literal["none", "newmark"] = Field(
+        "none", description="also integrate the full FE system with Newmark and report both")
+    cross_check_time_step: Duration = 1e-3
 
 
 class AnalysisSpec(Strict):
@@ -378,3 +381,17 @@ class Spec(Strict):
         default_factory=_default_methods, min_length=1)
     analysis: AnalysisSpec = Field(default_factory=AnalysisSpec)
     criteria: list[CriterionRef] = Field(default_factory=lambda: ["en1990"])
+
+    @model_validator(mode="after")
+    def _stations_on_bridge(self) -> Spec:
+        total = sum(sp.length for sp in self.bridge.span_list())
+        a = self.analysis
+        if isinstance(a.load_position, float) and a.load_position > total * (1 + 1e-12):
+            raise ValueError(f"analysis.load_position {a.load_position:g} m lies beyond the "
+                             f"bridge end {total:g} m")
+        if not isinstance(a.response_points, str):
+            beyond = [x for x in a.response_points if x > total * (1 + 1e-12)]
+            if beyond:
+                raise ValueError(f"analysis.response_points {beyond} lie beyond the bridge end "
+                                 f"{total:g} m")
+        return self

@@ -69,3 +69,32 @@ def test_examples_run_every_method(path):
         assert r.peak_acceleration > 0 and r.assumptions
     mdf = [r for r in rep.results if r.method == "mdf"]
     assert all(r.details["modes"] >= 1 and r.details["mode_frequencies_hz"] for r in mdf)
+
+
+def test_newmark_cross_check_reported_and_close():
+    # the cross-check integrates the same FE problem directly; at dt = 0.5 ms its error is
+    # ~ (omega dt)^2/12 in period (~5e-5 at 3.8 Hz), well inside 0.5 %
+    text = """\
+name: cc
+bridge: {span: 30 m, E: 205 GPa, I: 0.02524986 m^4, mass: 1.103 t/m, damping: 1 %}
+methods: [mdf]
+load_cases: [stationary]
+analysis:
+  step_frequency: 1.8905 Hz
+  mdf: {cross_check: newmark, cross_check_time_step: 0.5 ms}
+"""
+    (r,) = analyse(build_problem(load_spec(text))).results
+    assert abs(r.details["newmark_difference"]) < 5e-3
+    assert r.details["newmark_time_step_s"] == pytest.approx(5e-4)
+
+
+def test_station_beyond_bridge_is_an_input_error():
+    from footcheck.spec import SpecError
+
+    text = """\
+name: s
+bridge: {span: 30 m, EI: 5e9, mass: 1000, damping: 1 %}
+analysis: {load_position: 31 m}
+"""
+    with pytest.raises(SpecError, match="beyond the bridge end 30 m"):
+        load_spec(text, "s.yaml")
