@@ -23,6 +23,7 @@ PRESETS: dict[str, dict[str, object]] = {
         "speed_outside_table": "extrapolate",
         "integrator": "exact",
         "time_step": "auto",
+        "spectrum_reading": "grid",
     }
 }
 
@@ -87,6 +88,7 @@ class Options:
     speed_outside_table: str
     integrator: str  # "exact" | "newmark"
     time_step: str | float  # "auto" | s
+    spectrum_reading: str = "grid"  # "grid" | "exact"
     keep_history: bool = True
     load_position: str | float = "auto"  # "auto" | m
     response_points: str | tuple[float, ...] = "auto"  # "auto" | m

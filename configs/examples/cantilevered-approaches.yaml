@@ -11,5 +11,5 @@ bridge:
     - {name: surfacing and parapets, mass: 0.15 t/m}
   damping: 1 %
 load_cases: [stationary, moving]
-methods: [gsdf, mdf, allen-murray]
+methods: [gsdf, mdf, spectrum, allen-murray]
 criteria: [en1990, setra:max]

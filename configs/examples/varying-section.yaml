@@ -13,5 +13,5 @@ bridge:
     - {name: kiosk, at: 17.5 m, mass: 2 t}
   damping: 1 %
 load_cases: [stationary, moving]
-methods: [gsdf, mdf, allen-murray]
+methods: [gsdf, mdf, spectrum, allen-murray]
 criteria: [en1990, setra:max, {name: client, limit: 0.5 m/s^2, source: "client brief"}]

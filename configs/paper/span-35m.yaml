@@ -11,7 +11,7 @@ bridge:
 pedestrian:
   weight: 0.70 kN        # paper, Section 2.1; harmonics and speeds default to Tables 2 and 3
 load_cases: [stationary, moving]   # V1 and V2
-methods: [gsdf, mdf, allen-murray]
+methods: [gsdf, mdf, spectrum, allen-murray]
 analysis:
   preset: paper          # docs/modelling-choices.md
 criteria:

@@ -10,10 +10,12 @@ from footcheck.solvers.allen_murray import AllenMurraySolver
 from footcheck.solvers.base import Solver
 from footcheck.solvers.gsdf import GsdfSolver
 from footcheck.solvers.mdf import MdfSolver
+from footcheck.solvers.spectrum import SpectrumSolver
 
 SOLVERS: dict[str, Solver] = {
     "gsdf": GsdfSolver(),
     "mdf": MdfSolver(),
+    "spectrum": SpectrumSolver(),
     "allen-murray": AllenMurraySolver(),
 }
 

@@ -292,6 +292,7 @@ class AnalysisSpec(Strict):
     time_step: Annotated[
         str | float, _choice_or_quantity(("auto",), u.TIME, "0.001 s"), Pos_or_rule
     ] | None = None
+    spectrum_reading: Literal["grid", "exact"] | None = None
     keep_history: bool = True
     load_position: Annotated[
         str | float, _choice_or_quantity(("auto",), u.LENGTH, "15 m"), Pos_or_rule

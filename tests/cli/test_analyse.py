@@ -137,7 +137,7 @@ def test_json_report_of_a_paper_bridge_with_history(cli, validator) -> None:
     assert bridge["name"] == "Paper footbridge, 30 m span"
     assert {(x["method"], x["load_case"]) for x in bridge["results"]} == {
         ("gsdf", "stationary"), ("gsdf", "moving"), ("mdf", "stationary"), ("mdf", "moving"),
-        ("allen-murray", "stationary")}
+        ("spectrum", "stationary"), ("allen-murray", "stationary")}
     assert [c["criterion"] for c in bridge["checks"]] == ["en1990", "setra:max", "hivoss:CL1"]
     assert all("history" in x for x in bridge["results"] if x["method"] == "gsdf")
     for c in bridge["checks"]:

@@ -64,7 +64,7 @@ def test_examples_run_every_method(path):
     rep = analyse(build_problem(spec), str(path))
     got = {(r.method, r.load_case) for r in rep.results}
     assert got == {("gsdf", "stationary"), ("gsdf", "moving"), ("mdf", "stationary"),
-                   ("mdf", "moving"), ("allen-murray", "stationary")}
+                   ("mdf", "moving"), ("spectrum", "stationary"), ("allen-murray", "stationary")}
     for r in rep.results:
         assert r.peak_acceleration > 0 and r.assumptions
     mdf = [r for r in rep.results if r.method == "mdf"]

@@ -13,7 +13,7 @@ its Newmark step or load duration, so 1.5 % (the issue's acceptance bound).
 import functools
 
 import pytest
-from paper_bridges import SPANS, TABLE6_GSDF, TABLE6_MDF, TABLE7, config
+from paper_bridges import SPANS, TABLE6_GSDF, TABLE6_MDF, TABLE7, TABLE8_SPECTRUM, config
 
 from footcheck.analysis import analyse
 from footcheck.problem import build_problem
@@ -59,3 +59,12 @@ CELLS = [(m, c, s) for (m, c) in TABLE7 for s in SPANS]
 def test_table7_cell(method, case, span):
     expected = TABLE7[(method, case)][span]
     assert peak(span, method, case) == pytest.approx(expected, rel=0.015)
+
+
+@pytest.mark.parametrize("span", SPANS)
+def test_table8_response_spectrum(span):
+    # Table 8 was read off the paper's Fig. 3, and f1 of the 15 m and 25 m bridges sits on
+    # steep flanks (just above 6.6 and 4.4 Hz), so the issue allows 4 %. Measured: -3.2 %,
+    # +2.5 %, -1.5 %, 0.0 %, 0.0 % (docs/method-spectrum.md).
+    assert peak(span, "spectrum", "stationary") == pytest.approx(TABLE8_SPECTRUM[span], rel=0.04)
+
