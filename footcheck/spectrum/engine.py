@@ -282,6 +282,40 @@ def _spread(fun, n_pts: int, workers: int):
         return list(zip(parts, ex.map(fun, parts), strict=True))
 
 
+def solve_grid(
+    freq: np.ndarray,
+    load: WalkingLoad,
+    rule: str,
+    step_tolerance: float,
+    workers: int,
+    final: Callable[[np.ndarray], Evaluator],
+    search: Callable[[np.ndarray], Evaluator],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Step frequency, peak and governing harmonic at every grid point, by ``rule``.
+
+    ``final(part)`` / ``search(part)`` build the accurate and the search evaluators for
+    the points ``part`` of ``freq``; the work is spread over ``workers`` threads.
+    """
+
+    def solve(part: np.ndarray):
+        rows = np.arange(part.size)
+        if rule == "worst":
+            fs, peak, _ = worst_step_frequency(search(part), freq[part], load,
+                                               step_tolerance=step_tolerance)
+            fs, peak, c = parabolic_polish(final(part), fs, peak, load, 2.0 * step_tolerance)
+            return fs, peak, _governing(c, load)
+        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
+        fs = np.array([ch.step_frequency for ch in choice])
+        peak, _, _ = final(part)(rows, fs)
+        return fs, peak, np.array([ch.harmonic.order for ch in choice])
+
+    n_pts = freq.size
+    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
+    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
+        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
+    return fs_all, peak_all, harm_all
+
+
 def pseudo_force_spectrum(
     frequencies: Sequence[float] | np.ndarray | None = None,
     damping_ratios: Sequence[float] | np.ndarray = DEFAULT_DAMPING,
@@ -337,39 +371,17 @@ def pseudo_force_spectrum(
     n_pts = freq.size
     workers = workers or min(2, max(1, n_pts // 200))
 
-    def solve(part: np.ndarray):
-        final = stationary_evaluator(
-            omega[part],
-            zeta[part],
-            dur[part],
-            load,
-            samples_per_cycle=samples_per_cycle,
-            tail_tol=tail_tol,
-        )
-        rows = np.arange(part.size)
-        if rule == "worst":
-            search = stationary_evaluator(
-                omega[part],
-                zeta[part],
-                dur[part],
-                load,
-                samples_per_cycle=search_samples_per_cycle,
-                tail_tol=tail_tol,
-                n_polish=1,
-            )
-            fs, peak, _ = worst_step_frequency(
-                search, freq[part], load, step_tolerance=step_tolerance
-            )
-            fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
-            return fs, peak, _governing(c, load)
-        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
-        fs = np.array([ch.step_frequency for ch in choice])
-        peak, _, _ = final(rows, fs)
-        return fs, peak, np.array([ch.harmonic.order for ch in choice])
+    def final(part: np.ndarray) -> Evaluator:
+        return stationary_evaluator(omega[part], zeta[part], dur[part], load,
+                                    samples_per_cycle=samples_per_cycle, tail_tol=tail_tol)
 
-    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
-    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
-        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
+    def search(part: np.ndarray) -> Evaluator:
+        return stationary_evaluator(omega[part], zeta[part], dur[part], load,
+                                    samples_per_cycle=search_samples_per_cycle,
+                                    tail_tol=tail_tol, n_polish=1)
+
+    fs_all, peak_all, harm_all = solve_grid(freq, load, rule, step_tolerance, workers,
+                                            final, search)
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,

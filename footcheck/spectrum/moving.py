@@ -18,7 +18,6 @@ from collections.abc import Sequence
 import numpy as np
 
 from footcheck.dynamics.sdof import HarmonicForce
-from footcheck.loads.step_frequency import resonant_step_frequency
 from footcheck.loads.walking import (
     SpeedTable,
     WalkingLoad,
@@ -32,13 +31,10 @@ from footcheck.spectrum.engine import (
     TWO_PI,
     Evaluator,
     _batched,
-    _governing,
-    _spread,
     check_grid,
     check_rule,
     load_arrays,
-    parabolic_polish,
-    worst_step_frequency,
+    solve_grid,
 )
 from footcheck.spectrum.kernel import modulated_peak
 from footcheck.spectrum.result import PseudoForceSpectrum, SpectrumError
@@ -153,34 +149,16 @@ def moving_pseudo_force_spectrum(
     n_pts = freq.size
     workers = workers or min(2, max(1, n_pts // 200))
 
-    def solve(part: np.ndarray):
-        final = moving_evaluator(
-            omega[part], zeta[part], span, load, speed, samples_per_cycle=samples_per_cycle
-        )
-        rows = np.arange(part.size)
-        if rule == "worst":
-            search = moving_evaluator(
-                omega[part],
-                zeta[part],
-                span,
-                load,
-                speed,
-                samples_per_cycle=search_samples_per_cycle,
-                n_polish=1,
-            )
-            fs, peak, _ = worst_step_frequency(
-                search, freq[part], load, step_tolerance=step_tolerance
-            )
-            fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
-            return fs, peak, _governing(c, load)
-        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
-        fs = np.array([ch.step_frequency for ch in choice])
-        peak, _, _ = final(rows, fs)
-        return fs, peak, np.array([ch.harmonic.order for ch in choice])
+    def final(part: np.ndarray) -> Evaluator:
+        return moving_evaluator(omega[part], zeta[part], span, load, speed,
+                                samples_per_cycle=samples_per_cycle)
 
-    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
-    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
-        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
+    def search(part: np.ndarray) -> Evaluator:
+        return moving_evaluator(omega[part], zeta[part], span, load, speed,
+                                samples_per_cycle=search_samples_per_cycle, n_polish=1)
+
+    fs_all, peak_all, harm_all = solve_grid(freq, load, rule, step_tolerance, workers,
+                                            final, search)
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,
