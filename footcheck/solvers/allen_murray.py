@@ -11,7 +11,6 @@ stationary walker; it ignores the other harmonics and the transient.
 
 from __future__ import annotations
 
-
 from footcheck.loads.step_frequency import resonant_step_frequency
 from footcheck.problem import Problem, natural_frequency_ss
 from footcheck.solvers.base import MethodResult

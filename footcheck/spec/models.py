@@ -337,7 +337,8 @@ def _choice_or_quantity(choices: tuple[str, ...], dim: u.Dimension, example: str
             return u.to_si(v, dim)
         except u.UnitError:
             opts = ", ".join(repr(c) for c in choices)
-            raise ValueError(f"expected {opts} or a {dim.name} such as {example!r}, got {v!r}")
+            raise ValueError(
+                f"expected {opts} or a {dim.name} such as {example!r}, got {v!r}") from None
 
     return BeforeValidator(convert)
 

@@ -5,9 +5,8 @@ import math
 
 import pytest
 
-from footcheck.loads.walking import Harmonic, WalkingLoad
-from footcheck.problem import Bridge, Options, Problem, PRESETS
-from footcheck.loads.walking import murray_table2, murray_table3
+from footcheck.loads.walking import Harmonic, WalkingLoad, murray_table2, murray_table3
+from footcheck.problem import PRESETS, Bridge, Options, Problem
 from footcheck.solvers.gsdf import GsdfSolver, generalised_mass, generalised_stiffness
 
 # the paper's 30 m bridge (Table 4)

@@ -7,8 +7,8 @@ import pytest
 
 from footcheck.analysis import analyse
 from footcheck.fe.beam import BeamModel, PointMass, Span
-from footcheck.problem import PRESETS, Bridge, Options, Problem, build_problem
 from footcheck.loads.walking import murray_table2, murray_table3
+from footcheck.problem import PRESETS, Bridge, Options, Problem, build_problem
 from footcheck.solvers.gsdf import GsdfSolver
 from footcheck.solvers.layout import default_response_points, stations
 from footcheck.solvers.mdf import fe_solve
