@@ -6,10 +6,12 @@ Exit codes: 0 every check passes, 1 a limit is exceeded, 2 input or usage error,
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import tempfile
 import traceback
+import warnings
 from enum import Enum
 from pathlib import Path
 from typing import Annotated
@@ -138,6 +140,260 @@ def methods() -> None:
 
     for name, s in SOLVERS.items():
         typer.echo(f"{name:14s} {s.title} (load cases: {', '.join(s.load_cases)})")
+
+
+class SpectrumFormat(str, Enum):
+    text = "text"
+    csv = "csv"
+    json = "json"
+
+
+class StepRule(str, Enum):
+    worst = "worst"
+    resonant = "resonant"
+
+
+#: the most grid points (frequencies) one ``footcheck spectrum`` run computes
+MAX_SPECTRUM_POINTS = 100_000
+
+
+class _Usage(Exception):
+    """A spectrum option that cannot be used: one line on stderr, exit 2."""
+
+
+def _quantity(text: str, dim, option: str) -> float:
+    from footcheck.units import UnitError, to_si
+
+    try:
+        return to_si(text, dim)
+    except UnitError as exc:
+        raise _Usage(f"{option}: {exc}") from None
+
+
+def _damping_list(text: str) -> list[float]:
+    from footcheck import units
+
+    items = [t.strip() for t in text.split(",")]
+    if not text.strip() or any(not t for t in items):
+        raise _Usage(f"--damping: expected a comma-separated list such as 0.01,0.02 or 1%,2%, "
+                     f"got {text!r}")
+    values = []
+    for t in items:
+        z = _quantity(t, units.RATIO, "--damping")
+        if not 0.0 < z < 1.0:
+            raise _Usage(f"--damping: damping ratio must lie in (0, 1), got {t!r} "
+                         "(write 1% or 0.01)")
+        values.append(z)
+    if len(set(values)) != len(values):
+        raise _Usage(f"--damping: a damping ratio is repeated in {text!r}")
+    return sorted(values)
+
+
+def _frequency_grid(f_min: float, f_max: float, f_step: float):
+    import numpy as np
+
+    for name, v in (("--f-min", f_min), ("--f-max", f_max), ("--f-step", f_step)):
+        if not (math.isfinite(v) and v > 0):
+            raise _Usage(f"{name}: must be a positive frequency in Hz, got {v:g}")
+    if not f_min < f_max:
+        raise _Usage(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)")
+    n = math.floor((f_max - f_min) / f_step * (1 + 1e-12) + 1e-9) + 1
+    if n > MAX_SPECTRUM_POINTS:
+        raise _Usage(f"{n} frequencies from {f_min:g} to {f_max:g} Hz by {f_step:g} Hz; "
+                     f"at most {MAX_SPECTRUM_POINTS} (use a larger --f-step)")
+    grid = np.round(f_min + f_step * np.arange(n), 10)
+    if np.any(np.diff(grid) <= 0):
+        raise _Usage(f"--f-step: {f_step:g} Hz is too small to resolve (rounded to 1e-10 Hz)")
+    return grid
+
+
+def _duration(text: str | None, moving: bool) -> str | float:
+    from footcheck import units
+
+    if moving:
+        if text is not None:
+            raise _Usage("--duration does not apply with --moving: the load lasts the "
+                         "crossing time t_d = L / v")
+        return "crossing"
+    text = "auto" if text is None else text.strip()
+    if text in ("auto", "steady"):
+        return text
+    try:
+        seconds = _quantity(text, units.TIME, "--duration")
+    except _Usage:
+        seconds = math.nan
+    if not seconds > 0:
+        raise _Usage(f"--duration: expected auto, steady or a positive number of seconds, "
+                     f"got {text!r}")
+    return seconds
+
+
+def _pedestrian(spec_file: Path | None, weight: str | None, debug: bool):
+    """Walking load and speed table: the paper's (Tables 2, 3) or a spec's pedestrian block."""
+    from dataclasses import replace
+
+    from footcheck import units
+    from footcheck.loads.walking import murray_table2, murray_table3
+
+    load, speeds = murray_table2(), murray_table3()
+    if spec_file is not None:
+        from footcheck.problem import build_problem
+        from footcheck.spec import SpecError, load_spec
+
+        text = _read(spec_file)
+        if text is None:
+            raise typer.Exit(EXIT_INPUT)
+        try:
+            spec = load_spec(text, str(spec_file))
+        except SpecError as exc:
+            for p in exc.problems:
+                _err(str(p))
+            raise typer.Exit(EXIT_INPUT) from None
+        except Exception as exc:  # noqa: BLE001 - a loader bug is internal, not the user's
+            raise _internal(exc, debug) from None
+        try:
+            problem = build_problem(spec)
+        except Exception as exc:  # noqa: BLE001
+            raise _internal(exc, debug) from None
+        given = spec.pedestrian.model_fields_set
+        load, speeds = problem.load, problem.speeds
+        if given & {"harmonics", "step_frequency_range"}:
+            load = replace(load, source=f"spec {spec_file}")
+    if weight is not None:
+        p = _quantity(weight, units.FORCE, "--weight")
+        if not p > 0:
+            raise _Usage(f"--weight: must be positive, got {weight!r}")
+        load = replace(load, weight=p)
+    return load, speeds
+
+
+def _check_target(path: Path, option: str) -> None:
+    parent = path.resolve().parent
+    if not parent.is_dir():
+        raise _Usage(f"{option} {path}: directory {parent} does not exist")
+    if path.is_dir():
+        raise _Usage(f"{option} {path}: is a directory")
+
+
+def _write_figure_atomic(spectrum, path: Path) -> None:
+    """Write the figure through a temporary file (same folder and extension), then rename."""
+    from footcheck.spectrum.plot import plot_spectrum
+
+    path = path.resolve()
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+    os.close(fd)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have made
+        with warnings.catch_warnings():  # matplotlib layout warnings are not the user's
+            warnings.simplefilter("ignore", UserWarning)
+            plot_spectrum(spectrum, tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+@app.command()
+def spectrum(
+    damping: Annotated[str, typer.Option(
+        help="Damping ratios, comma-separated, each in (0, 1): 0.01,0.02 or 1%,2%.")
+    ] = "0.005,0.01,0.02,0.03,0.05",
+    f_min: Annotated[float, typer.Option("--f-min", help="Lowest natural frequency (Hz).")] = 1.0,
+    f_max: Annotated[float, typer.Option("--f-max", help="Highest natural frequency (Hz).")] = 10.0,
+    f_step: Annotated[float, typer.Option("--f-step", help="Frequency step (Hz).")] = 0.01,
+    weight: Annotated[str | None, typer.Option(
+        help="Pedestrian weight, e.g. '0.70 kN' or 700 (N). Default 0.70 kN (paper, "
+             "Section 2.1), or the --spec file's.")] = None,
+    spec_file: Annotated[Path | None, typer.Option(
+        "--spec", help="Take the pedestrian block (weight, harmonics, step range, speed "
+                       "table) from this bridge spec YAML.")] = None,
+    rule: Annotated[StepRule, typer.Option(
+        help="Step frequency: the worst over the walking range, or the resonant f/i.")
+    ] = StepRule.worst,
+    duration: Annotated[str | None, typer.Option(
+        help="Stationary load duration: auto (transient decayed to 0.1 %), steady, or "
+             "seconds. \\[default: auto]", show_default=False)] = None,
+    moving: Annotated[bool, typer.Option(
+        "--moving", help="Walker crossing the span (load case V2); needs --span.")] = False,
+    span: Annotated[str | None, typer.Option(
+        help="Span of the moving-walker spectrum, e.g. '30 m' or 30 (m).")] = None,
+    format: Annotated[SpectrumFormat, typer.Option(
+        "--format", "-f", help="Report format: text (sampled), csv or json (full resolution).")
+    ] = SpectrumFormat.text,
+    output: Annotated[Path | None, typer.Option(
+        "--output", "-o", help="Write the report to this file.")] = None,
+    plot: Annotated[Path | None, typer.Option(
+        help="Also write a Fig. 3-like figure, .png or .svg (needs footcheck\\[plot]).")] = None,
+    width: Annotated[int, typer.Option(help="Width of the text report.")] = 120,
+    debug: Annotated[bool, typer.Option(help="Show tracebacks of internal errors.")] = False,
+) -> None:
+    """Pseudo-force response spectrum F(f, zeta) of one walker (paper, Section 2.5, Fig. 3)."""
+    from footcheck import units
+
+    try:
+        dampings = _damping_list(damping)
+        grid = _frequency_grid(f_min, f_max, f_step)
+        load_duration = _duration(duration, moving)
+        if moving and span is None:
+            raise _Usage("--moving needs --span, the span the walker crosses (e.g. --span 30)")
+        if span is not None and not moving:
+            raise _Usage("--span applies only with --moving")
+        length = None
+        if span is not None:
+            length = _quantity(span, units.LENGTH, "--span")
+            if not length > 0:
+                raise _Usage(f"--span: must be positive, got {span!r}")
+        if plot is not None:
+            if plot.suffix.lower() not in (".png", ".svg"):
+                raise _Usage(f"--plot {plot}: unsupported figure format "
+                             f"{plot.suffix or '(none)'!r}; valid: .png, .svg")
+            _check_target(plot, "--plot")
+        if output is not None:
+            _check_target(output, "--output")
+        load, speeds = _pedestrian(spec_file, weight, debug)
+        if plot is not None:  # before computing, so that nothing is written half-way
+            from footcheck.spectrum.plot import PlotUnavailableError, _pyplot
+
+            try:
+                _pyplot()
+            except PlotUnavailableError as exc:
+                raise _Usage(f"--plot: {exc}") from None
+    except _Usage as exc:
+        _err(f"footcheck: error: {exc}")
+        raise typer.Exit(EXIT_INPUT) from None
+    try:
+        from footcheck.render.spectrum import SPECTRUM_RENDERERS
+        from footcheck.spectrum import (
+            SpectrumError,
+            moving_pseudo_force_spectrum,
+            pseudo_force_spectrum,
+        )
+
+        try:
+            if moving:
+                result = moving_pseudo_force_spectrum(
+                    length, grid, dampings, load=load, speed=speeds, rule=rule.value)
+            else:
+                result = pseudo_force_spectrum(
+                    grid, dampings, load=load, rule=rule.value, duration=load_duration)
+        except SpectrumError as exc:
+            _err(f"footcheck: error: {exc}")
+            raise typer.Exit(EXIT_INPUT) from None
+        text = SPECTRUM_RENDERERS[format.value](
+            result, width=width, color=output is None and sys.stdout.isatty())
+        if plot is not None:
+            _write_figure_atomic(result, plot)
+        _emit(text, output)
+    except typer.Exit:
+        raise
+    except OSError as exc:
+        _err(f"footcheck: error: cannot write: {exc}")
+        raise typer.Exit(EXIT_INPUT) from None
+    except Exception as exc:  # noqa: BLE001 - the shell's last line of defence
+        raise _internal(exc, debug) from None
+    raise typer.Exit(EXIT_PASS)
 
 
 def _version(value: bool) -> None:
