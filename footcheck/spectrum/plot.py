@@ -58,8 +58,12 @@ def plot_spectrum(
     fig, ax = plt.subplots(figsize=(8, 5))
     try:
         load = spectrum.load
+        f_lo, f_hi = float(spectrum.frequencies[0]), float(spectrum.frequencies[-1])
         for h in load.harmonics:
             lo, hi = load.harmonic_range(h)
+            if hi <= f_lo or lo >= f_hi:
+                continue  # range outside the plotted frequencies
+            lo, hi = max(lo, f_lo), min(hi, f_hi)
             ax.axvspan(lo, hi, color="0.85", alpha=0.6, lw=0, zorder=0)
             ax.text(
                 0.5 * (lo + hi),
