@@ -415,6 +415,43 @@ class Mesh:
         xi = np.clip((x - self.nodes[e]) / L, 0.0, 1.0)
         return e, xi
 
+    def expand(self, u_free: np.ndarray) -> np.ndarray:
+        """Full-numbering DOF values from free-DOF values (restrained DOFs zero).
+
+        ``u_free`` has shape ``(n_free,)`` or ``(n_free, k)``; the result has
+        ``2 * n_nodes`` rows, DOFs ``2 i`` (w) and ``2 i + 1`` (theta) at node i.
+        """
+        u_free = np.asarray(u_free)
+        full = np.zeros((2 * self.nodes.size, *u_free.shape[1:]), dtype=u_free.dtype)
+        full[self.free] = u_free
+        return full
+
+    def field_at(self, x: np.ndarray, u_full: np.ndarray, derivative: int = 0) -> np.ndarray:
+        """Hermite field ``w(x)`` (or ``w'(x)``) at points ``x`` (m) from full-numbering DOFs.
+
+        Same values as ``interpolation(x, derivative) @ u_free`` without building the
+        matrix: the four DOF values of the element holding each point are weighted by
+        :func:`hermite_shape_functions` (or :func:`hermite_shape_derivatives`).
+        ``u_full`` (from :meth:`expand`) has shape ``(2 n_nodes,)`` or ``(2 n_nodes, k)``;
+        the result has shape ``(len(x),)`` or ``(len(x), k)``.
+        """
+        if derivative not in (0, 1):
+            raise ValueError(f"derivative must be 0 or 1, got {derivative!r}")
+        e, xi = self.locate(np.atleast_1d(np.asarray(x, dtype=float)))
+        shape = hermite_shape_functions if derivative == 0 else hermite_shape_derivatives
+        return _weighted_dofs(shape(xi, self.lengths[e]), np.asarray(u_full), e)
+
+    def field_and_slope_at(
+        self, x: np.ndarray, u_full: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``(w(x), w'(x))`` of :meth:`field_at`, locating the points once."""
+        e, xi = self.locate(np.atleast_1d(np.asarray(x, dtype=float)))
+        L, u_full = self.lengths[e], np.asarray(u_full)
+        return (
+            _weighted_dofs(hermite_shape_functions(xi, L), u_full, e),
+            _weighted_dofs(hermite_shape_derivatives(xi, L), u_full, e),
+        )
+
     def interpolation(self, x: np.ndarray, derivative: int = 0) -> sp.csr_matrix:
         """Sparse ``G`` (len(x) by n_free) with ``w(x) = G @ u_free`` (or ``w'(x)``).
 
@@ -428,13 +465,28 @@ class Mesh:
         e, xi = self.locate(x)
         L = self.lengths[e]
         n = hermite_shape_functions(xi, L) if derivative == 0 else hermite_shape_derivatives(xi, L)
-        cols_full = 2 * e[:, None] + np.arange(4)[None, :]
+        cols_full = _element_dofs(e)
         full_to_free = -np.ones(2 * self.nodes.size, dtype=int)
         full_to_free[self.free] = np.arange(self.free.size)
         cols = full_to_free[cols_full]
         rows = np.repeat(np.arange(x.size), 4).reshape(-1, 4)
         keep = cols >= 0
         return sp.csr_matrix((n[keep], (rows[keep], cols[keep])), shape=(x.size, self.free.size))
+
+
+def _element_dofs(elements: np.ndarray) -> np.ndarray:
+    """Full-numbering DOFs ``(w1, theta1, w2, theta2)`` of each element, shape (n, 4)."""
+    return 2 * np.asarray(elements)[:, None] + np.arange(4)[None, :]
+
+
+def _weighted_dofs(n: np.ndarray, u_full: np.ndarray, elements: np.ndarray) -> np.ndarray:
+    """``sum_j n[:, j] u_full[2 e + j]``: shape-function weights (len(x), 4) on the DOF values
+    of each point's element ``e``; one row gather per local DOF (no (len(x), 4, k) array)."""
+    n = n.reshape(n.shape + (1,) * (u_full.ndim - 1))
+    out = n[:, 0] * np.take(u_full, 2 * elements, axis=0)
+    for j in (1, 2, 3):
+        out += n[:, j] * np.take(u_full, 2 * elements + j, axis=0)
+    return out
 
 
 def _sub_intervals(a: float, b: float, n: int) -> np.ndarray:

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg as sla
@@ -77,10 +78,15 @@ class ModalBasis:
         """Mode-shape values ``phi_n(x)`` (or slopes) at points ``x`` (m), shape (len(x), n_modes).
 
         Hermite interpolation inside the element holding each point (exact for the FE
-        displacement field).
+        displacement field), evaluated directly on the element DOF values
+        (:meth:`footcheck.fe.beam.Mesh.field_at`).
         """
-        g = self.system.mesh.interpolation(np.atleast_1d(x), derivative=derivative)
-        return np.asarray(g @ self.shapes)
+        return self.system.mesh.field_at(np.atleast_1d(x), self.full_shapes, derivative)
+
+    @cached_property
+    def full_shapes(self) -> np.ndarray:
+        """Mode shapes on all DOFs of the mesh (restrained DOFs zero), one per column."""
+        return self.system.mesh.expand(self.shapes)
 
     def shape_function(self, n: int = 0) -> Callable[[np.ndarray], np.ndarray]:
         """Callable ``x -> phi_n(x)`` for mode index ``n`` (0 = fundamental)."""

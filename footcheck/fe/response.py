@@ -194,21 +194,27 @@ def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
 
     The exponential-integrator functions (Hochbruck & Ostermann, Acta Numerica 19, 2010,
     Section 2.1): ``int_0^h exp(lam (h - u)) u^m du = m! h^(m+1) phi_(m+1)(lam h)``.
-    Taylor series (18 terms, truncation < 1e-16) for ``|z| < 1``; the stable recurrence
-    ``phi_k = (phi_(k-1) - 1/(k-1)!) / z`` from ``phi_0 = exp(z)`` otherwise.
+    For ``|z| < 1``: Taylor series of ``phi_kmax`` (18 terms, truncation < 1e-16), then
+    the downward recurrence ``phi_(k-1) = z phi_k + 1/(k-1)!`` (no cancellation there).
+    Otherwise the upward recurrence ``phi_k = (phi_(k-1) - 1/(k-1)!) / z`` from
+    ``phi_0 = exp(z)``, stable for ``|z| >= 1``.
     """
     z = np.asarray(z, dtype=complex)
     out = np.empty(z.shape + (kmax,), dtype=complex)
     small = np.abs(z) < 1.0
     zs = np.where(small, z, 0.0)
     zl = np.where(small, 1.0, z)
+    ser = np.zeros_like(zs)
+    for j in range(17, -1, -1):
+        ser = ser * zs + 1.0 / math.factorial(j + kmax)
+    small_phi = [ser]
+    for k in range(kmax, 1, -1):
+        small_phi.append(zs * small_phi[-1] + 1.0 / math.factorial(k - 1))
+    small_phi.reverse()  # phi_1 .. phi_kmax
     prev = np.exp(zl)
     for k in range(1, kmax + 1):
-        ser = np.zeros_like(zs)
-        for j in range(17, -1, -1):
-            ser = ser * zs + 1.0 / math.factorial(j + k)
         prev = (prev - 1.0 / math.factorial(k - 1)) / zl
-        out[..., k - 1] = np.where(small, ser, prev)
+        out[..., k - 1] = np.where(small, small_phi[k - 1], prev)
     return out
 
 
@@ -521,6 +527,31 @@ def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable 
     return v
 
 
+def _walker_force(
+    load: WalkingLoad,
+    step_frequency: float,
+    t: np.ndarray,
+    startup: str,
+    ramp_time: float,
+    with_derivative: bool,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """Walking force ``F(t) r(t)`` (N) and optionally its time derivative (N/s).
+
+    ``r`` is the half-cosine ramp for ``startup="ramp"``, else 1.
+    """
+    amp, omg, phs = load.components(step_frequency)
+    arg = np.multiply.outer(t, omg) + phs
+    f = np.cos(arg) @ amp
+    df = -np.sin(arg) @ (amp * omg) if with_derivative else None
+    if startup == "ramp":
+        r = half_cosine_ramp(t, ramp_time)
+        if with_derivative:
+            dr = np.where(t < ramp_time, 0.5 * np.pi / ramp_time * np.sin(np.pi * t / ramp_time), 0.0)
+            df = df * r + f * dr
+        f = f * r
+    return f, df
+
+
 def _walker_modal_loads(
     s: _Setup,
     load: WalkingLoad,
@@ -532,29 +563,26 @@ def _walker_modal_loads(
     with_derivative: bool = False,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Modal forces ``p_n(t) = phi_n(v t) F(t) r(t)`` (N/sqrt(kg)), zero once the walker has
-    left, and optionally ``dp_n/dt = (F r)' phi_n + F r v phi_n'`` (left limits)."""
-    total = s.system.mesh.model.total_length
-    on = t <= crossing_time(total, speed) * (1 + 1e-12)
-    amp, omg, phs = load.components(step_frequency)
-    arg = np.multiply.outer(t[on], omg) + phs
-    f = np.cos(arg) @ amp
-    df = -np.sin(arg) @ (amp * omg) if with_derivative else None
-    if startup == "ramp":
-        r = half_cosine_ramp(t[on], ramp_time)
-        if with_derivative:
-            dr = np.where(
-                t[on] < ramp_time, 0.5 * np.pi / ramp_time * np.sin(np.pi * t[on] / ramp_time), 0.0
-            )
-            df = df * r + f * dr
-        f = f * r
-    x = np.minimum(speed * t[on], total)
-    phi = s.basis.shape_at(x)
+    left, and optionally ``dp_n/dt = (F r)' phi_n + F r v phi_n'`` (left limits).
+
+    ``t`` must be increasing (the walker is on the bridge for a leading run of samples).
+    ``phi_n`` and ``phi_n'`` are evaluated directly on the element DOFs
+    (:meth:`footcheck.fe.beam.Mesh.field_and_slope_at`).
+    """
+    mesh = s.system.mesh
+    total = mesh.model.total_length
+    n_on = int(np.searchsorted(t, crossing_time(total, speed) * (1 + 1e-12), side="right"))
+    t_on = t[:n_on]
+    f, df = _walker_force(load, step_frequency, t_on, startup, ramp_time, with_derivative)
+    x = np.minimum(speed * t_on, total)
     p = np.zeros((t.size, s.basis.n_modes))
-    p[on] = phi * f[:, None]
     if not with_derivative:
+        p[:n_on] = s.basis.shape_at(x) * f[:, None]
         return p, None
+    phi, slope = mesh.field_and_slope_at(x, s.basis.full_shapes)
+    p[:n_on] = phi * f[:, None]
     d = np.zeros_like(p)
-    d[on] = phi * df[:, None] + s.basis.shape_at(x, derivative=1) * (speed * f)[:, None]
+    d[:n_on] = phi * df[:, None] + slope * (speed * f)[:, None]
     return p, d
 
 
@@ -593,9 +621,10 @@ class _HermiteHold:
         lam = cls._lam(omega, zeta)
         eta = np.zeros(p.shape, dtype=complex)
         fact = np.array([1.0, 1.0, 2.0, 6.0])
+        big_all = fact * h ** np.arange(1, 5) * phi_functions(lam * h)  # m! h^(m+1) phi_(m+1)
         for n in range(omega.size):
             z = lam[n] * h
-            big = fact * h ** np.arange(1, 5) * phi_functions(z)  # m! h^(m+1) phi_(m+1)
+            big = big_all[n]
             # u = sum_m c_m big_m with c from _hold_coefficients, collected per datum
             a = big[0] - 3 * big[2] / h**2 + 2 * big[3] / h**3
             b = 3 * big[2] / h**2 - 2 * big[3] / h**3
