@@ -594,16 +594,9 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
         raise ValueError(f"mass_matrix {mass_matrix!r} unknown; valid: {list(MASS_MATRICES)}")
     element_mass = element_consistent_mass if mass_matrix == "consistent" else element_lumped_mass
     n_full = 2 * mesh.nodes.size
-    ke = np.stack(
-        [
-            element_stiffness(ei, L)
-            for ei, L in zip(mesh.flexural_stiffness, mesh.lengths, strict=True)
-        ]
-    )
-    me = np.stack(
-        [element_mass(m, L) for m, L in zip(mesh.mass_per_length, mesh.lengths, strict=True)]
-    )
-    dofs = 2 * np.arange(mesh.n_elements)[:, None] + np.arange(4)[None, :]
+    ke = _element_stack(element_stiffness, mesh.flexural_stiffness, mesh.lengths)
+    me = _element_stack(element_mass, mesh.mass_per_length, mesh.lengths)
+    dofs = _element_dofs(np.arange(mesh.n_elements))
     rows = [np.repeat(dofs, 4, axis=1).ravel()]
     cols = [np.tile(dofs, (1, 4)).ravel()]
     kv, mv = [ke.ravel()], [me.ravel()]
@@ -613,8 +606,20 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
         cols.append(np.array([d]))
         kv.append(np.array([0.0]))
         mv.append(np.array([p.mass]))
-    r, c = np.concatenate(rows), np.concatenate(cols)
-    k = sp.csr_matrix((np.concatenate(kv), (r, c)), shape=(n_full, n_full))
-    m = sp.csr_matrix((np.concatenate(mv), (r, c)), shape=(n_full, n_full))
-    f = mesh.free
-    return FeSystem(mesh, k[f][:, f].tocsr(), m[f][:, f].tocsr(), mass_matrix)
+    # restrained rows and columns are dropped before the matrices are built
+    full_to_free = -np.ones(n_full, dtype=int)
+    full_to_free[mesh.free] = np.arange(mesh.free.size)
+    r, c = full_to_free[np.concatenate(rows)], full_to_free[np.concatenate(cols)]
+    keep = (r >= 0) & (c >= 0)
+    r, c, shape = r[keep], c[keep], (mesh.free.size, mesh.free.size)
+    k = sp.csr_matrix((np.concatenate(kv)[keep], (r, c)), shape=shape)
+    m = sp.csr_matrix((np.concatenate(mv)[keep], (r, c)), shape=shape)
+    return FeSystem(mesh, k, m, mass_matrix)
+
+
+def _element_stack(element_matrix, values: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Element matrices (n_elements, 4, 4), one call of ``element_matrix`` per distinct
+    ``(property, length)`` pair (meshes have few), so large meshes stay cheap."""
+    pairs, inverse = np.unique(np.stack([values, lengths], axis=1), axis=0, return_inverse=True)
+    mats = np.stack([element_matrix(v, L) for v, L in pairs])
+    return mats[inverse.ravel()]
