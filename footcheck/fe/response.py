@@ -546,7 +546,9 @@ def _walker_force(
     if startup == "ramp":
         r = half_cosine_ramp(t, ramp_time)
         if with_derivative:
-            dr = np.where(t < ramp_time, 0.5 * np.pi / ramp_time * np.sin(np.pi * t / ramp_time), 0.0)
+            dr = np.where(
+                t < ramp_time, 0.5 * np.pi / ramp_time * np.sin(np.pi * t / ramp_time), 0.0
+            )
             df = df * r + f * dr
         f = f * r
     return f, df
