@@ -99,7 +99,7 @@ def analyse(
             bad = True
             continue
         try:
-            specs.append((str(path), load_spec(text, str(path))))
+            specs.append((str(path), text, load_spec(text, str(path))))
         except SpecError as exc:
             for p in exc.problems:
                 _err(str(p))
@@ -110,14 +110,28 @@ def analyse(
         raise typer.Exit(EXIT_INPUT)
     try:
         from footcheck.analysis import analyse as run
+        from footcheck.errors import ModelError
         from footcheck.problem import build_problem
         from footcheck.render import RENDERERS
         from footcheck.report import Report
+        from footcheck.spec import Problem, locate
 
-        report = Report(tuple(run(build_problem(spec), file) for file, spec in specs))
-        text = RENDERERS[format.value](report, history=history, width=width,
-                                       color=output is None and sys.stdout.isatty())
-        _emit(text, output)
+        bridges, problems = [], []
+        for file, text, spec in specs:
+            try:
+                bridges.append(run(build_problem(spec), file))
+            except ModelError as exc:  # valid fields, but an input that cannot be analysed
+                problems.append(Problem(file, *locate(text, exc.path), exc.path, exc.message))
+        if problems:
+            for p in problems:
+                _err(str(p))
+            raise typer.Exit(EXIT_INPUT)
+        report = Report(tuple(bridges))
+        out = RENDERERS[format.value](report, history=history, width=width,
+                                      color=output is None and sys.stdout.isatty())
+        _emit(out, output)
+    except typer.Exit:
+        raise
     except Exception as exc:  # noqa: BLE001 - the shell's last line of defence
         raise _internal(exc, debug) from None
     raise typer.Exit(EXIT_FAIL if report.status == "fail" else EXIT_PASS)

@@ -18,7 +18,6 @@ from footcheck.spec.models import BridgeSpec, Spec, UserCriterion
 PRESETS: dict[str, dict[str, object]] = {
     "paper": {
         "step_frequency": "worst",
-        "resonance_fallback": "nearest",
         "stationary_duration": "auto",
         "speed_outside_table": "extrapolate",
         "integrator": "exact",
@@ -83,7 +82,6 @@ class Options:
 
     preset: str
     step_frequency: str | float  # "worst" | "resonant" | Hz
-    resonance_fallback: str
     stationary_duration: str | float  # "auto" | s
     speed_outside_table: str
     integrator: str  # "exact" | "newmark"

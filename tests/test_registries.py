@@ -14,6 +14,14 @@ def test_solvers_follow_interface():
         assert callable(s.solve)
 
 
+def test_method_names_match_registry():
+    from footcheck.solvers.names import METHOD_NAMES, STATIONARY_ONLY
+
+    assert tuple(SOLVERS) == METHOD_NAMES
+    assert {n for n, s in SOLVERS.items() if s.load_cases == ("stationary",)} == set(
+        STATIONARY_ONLY)
+
+
 def test_default_methods_are_registered():
     assert set(Spec.model_fields["methods"].default_factory()) <= set(SOLVERS)
 

@@ -26,8 +26,6 @@ from scipy.optimize import minimize_scalar
 
 from footcheck.loads.walking import Harmonic, WalkingLoad
 
-STEP_FREQUENCY_RULES = ("resonant", "worst", "fixed")
-
 
 @dataclass(frozen=True)
 class ResonantChoice:
@@ -101,3 +99,23 @@ def maximise_over_range(
         if -r.fun > best_v:
             best_f, best_v = float(r.x), float(-r.fun)
     return best_f, best_v
+
+
+def choose_step_frequency(
+    rule: str | float, f1: float, load: WalkingLoad, response: Callable[[float], float]
+) -> float:
+    """The step frequency (Hz) by ``rule``: ``"worst"``, ``"resonant"`` or a fixed value.
+
+    ``response(f_s)`` is the peak response, evaluated only for ``"worst"``.
+    """
+    if rule == "worst":
+        return maximise_over_range(response, f1, load)[0]
+    if rule == "resonant":
+        return resonant_step_frequency(f1, load).step_frequency
+    return float(rule)
+
+
+def outside_walking_range(step_frequency: float, load: WalkingLoad) -> bool:
+    """Whether a (fixed) step frequency lies outside the load model's walking range."""
+    lo, hi = load.step_range
+    return not lo <= step_frequency <= hi

@@ -12,8 +12,9 @@ stationary walker; it ignores the other harmonics and the transient.
 from __future__ import annotations
 
 from footcheck.loads.step_frequency import resonant_step_frequency
-from footcheck.problem import Problem, natural_frequency_ss
+from footcheck.problem import Problem
 from footcheck.solvers.base import MethodResult
+from footcheck.solvers.layout import first_mode_gsdf
 
 
 def allen_murray_acceleration(force_amplitude: float, total_mass: float, zeta: float) -> float:
@@ -30,21 +31,14 @@ class AllenMurraySolver:
 
     def solve(self, problem: Problem, load_case: str) -> MethodResult:
         b = problem.bridge
-        if b.is_simple_span:
-            f1 = natural_frequency_ss(b.span, b.flexural_stiffness, b.mass)
-            mass, mass_note = b.total_mass, ()
-        else:
-            from footcheck.fe.modal import modal_gsdf
-            from footcheck.solvers.layout import first_modes, stations
-
-            basis = first_modes(b.beam, 64)
-            g = modal_gsdf(basis, stations(problem).position)
-            f1, mass = float(basis.frequencies[0]), 2.0 * g.mass
-            mass_note = ("M = 2 x modal mass of the FE first mode at the walker "
-                         "(equals m L for a simple span)",)
+        f1, m_bar, _ = first_mode_gsdf(problem)
+        mass = b.total_mass if b.is_simple_span else 2.0 * m_bar
+        mass_note = () if b.is_simple_span else (
+            "M = 2 x modal mass of the FE first mode at the walker (equals m L for a simple "
+            "span)",)
         choice = resonant_step_frequency(f1, problem.load)
         p_i = problem.load.amplitude(choice.harmonic)
-        a = allen_murray_acceleration(p_i, mass, b.damping)
+        a = allen_murray_acceleration(p_i, mass, b.damping_of_mode(1))
         return MethodResult(
             method=self.name,
             load_case=load_case,

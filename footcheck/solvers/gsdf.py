@@ -26,7 +26,8 @@ import math
 import numpy as np
 
 from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark, peak_abs
-from footcheck.loads.step_frequency import maximise_over_range, resonant_step_frequency
+from footcheck.errors import ModelError, check_samples
+from footcheck.loads.step_frequency import choose_step_frequency, outside_walking_range
 from footcheck.loads.walking import crossing_time
 from footcheck.problem import Problem, natural_frequency_ss
 from footcheck.solvers.base import MethodResult, governing_harmonic
@@ -59,7 +60,15 @@ def gsdf_oscillator(problem: Problem) -> Oscillator:
     b = problem.bridge
     m_bar = generalised_mass(b.mass, b.span)
     omega = math.sqrt(generalised_stiffness(b.flexural_stiffness, b.span) / m_bar)
-    return Oscillator(m_bar, omega, b.damping)
+    return Oscillator(m_bar, omega, b.damping_of_mode(1))
+
+
+def step_frequency_notes(fs: float, problem: Problem) -> tuple[str, ...]:
+    """A warning for the report when a fixed step frequency lies outside the walking range."""
+    if outside_walking_range(fs, problem.load):
+        lo, hi = problem.load.step_range
+        return (f"step frequency {fs:g} Hz lies outside the walking range {lo:g}-{hi:g} Hz",)
+    return ()
 
 
 class GsdfSolver:
@@ -84,12 +93,7 @@ class GsdfSolver:
             return self._response(problem, osc, load_case, fs, keep)
 
         rule = opts.step_frequency
-        if rule == "worst":
-            fs, _ = maximise_over_range(lambda f: run(f)[0], f1, problem.load)
-        elif rule == "resonant":
-            fs = resonant_step_frequency(f1, problem.load).step_frequency
-        else:
-            fs = float(rule)
+        fs = choose_step_frequency(rule, f1, problem.load, lambda f: run(f)[0])
         peak, when, t, a, details = run(fs, keep=opts.keep_history)
         details |= {"step_frequency_rule": rule if isinstance(rule, str) else "fixed",
                     "generalised_mass_kg": osc.mass,
@@ -107,7 +111,8 @@ class GsdfSolver:
             acceleration=a,
             details=details,
             assumptions=("sin(pi x/L) shape; first mode only (paper, Table 5)",
-                         "walker starts on a bridge at rest"),
+                         "walker starts on a bridge at rest")
+            + step_frequency_notes(fs, problem),
         )
 
     @staticmethod
@@ -127,6 +132,7 @@ class GsdfSolver:
         f_fast = max(float(np.max(np.abs(force.omega))), osc.omega) / (2 * math.pi)
         if opts.integrator == "exact":
             dt = 1.0 / (EXACT_SAMPLES_PER_PERIOD * f_fast)
+            check_samples(duration / dt, "bridge")
             t = np.arange(0.0, duration + dt / 2, dt)
             resp = ClosedFormResponse(osc, force)
             peak, when = peak_abs(resp.acceleration, t, n_refine=8)
@@ -136,6 +142,11 @@ class GsdfSolver:
         else:
             ts = opts.time_step
             dt = 1.0 / (NEWMARK_STEPS_PER_PERIOD * f_fast) if ts == "auto" else float(ts)
+            if dt > 1.0 / (10.0 * f_fast):
+                raise ModelError(f"time step {dt:g} s is too coarse: the fastest component "
+                                 f"({f_fast:.3g} Hz) needs at most {1 / (10 * f_fast):.3g} s "
+                                 "(10 steps per period)", "analysis.time_step")
+            check_samples(duration / dt, "analysis.time_step")
             t = np.arange(0.0, duration + dt / 2, dt)
             _, _, a = newmark(osc, force(t), dt)
             k = int(np.argmax(np.abs(a)))

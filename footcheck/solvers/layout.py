@@ -61,3 +61,22 @@ def stations(problem: Problem) -> Stations:
         return Stations(float(opts.load_position), pts, "given")
     phi = np.abs(first_modes(beam).shape_at(np.array(pts))[:, 0])
     return Stations(pts[int(np.argmax(phi))], pts, "antinode of mode 1 among the response points")
+
+
+def first_mode_gsdf(problem: Problem) -> tuple[float, float, str]:
+    """f1 (Hz), GSDF mass m_bar (kg) and how they were found, for any layout.
+
+    Simple span: the paper's closed forms (Table 5: f1 of the sin shape, m_bar = m L / 2).
+    Otherwise the FE first mode: m_bar is its modal mass at the stationary walker's
+    position (:func:`footcheck.fe.modal.modal_gsdf`), which equals m L / 2 for a simple span.
+    """
+    from footcheck.fe.modal import modal_gsdf
+    from footcheck.problem import natural_frequency_ss
+
+    b = problem.bridge
+    if b.is_simple_span:
+        return (natural_frequency_ss(b.span, b.flexural_stiffness, b.mass), b.mass * b.span / 2,
+                "m_bar = m L / 2 (paper, Table 5)")
+    basis = first_modes(b.beam, 64)
+    g = modal_gsdf(basis, stations(problem).position)
+    return float(basis.frequencies[0]), g.mass, "m_bar = modal mass of the FE first mode"

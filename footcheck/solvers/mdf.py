@@ -9,9 +9,18 @@ step frequency, the stations and the options, and converts the result.
 
 from __future__ import annotations
 
+import math
+
+from footcheck.errors import ModelError, check_samples
 from footcheck.fe.modal import default_cutoff_hz
-from footcheck.fe.response import ANALYSES, MdfResult, mdf_response, newmark_response
-from footcheck.loads.step_frequency import maximise_over_range, resonant_step_frequency
+from footcheck.fe.response import (
+    ANALYSES,
+    ConvergenceError,
+    MdfResult,
+    mdf_response,
+    newmark_response,
+)
+from footcheck.loads.step_frequency import choose_step_frequency
 from footcheck.problem import Problem
 from footcheck.solvers.base import MethodResult, governing_harmonic
 from footcheck.solvers.layout import first_modes, stations
@@ -23,8 +32,10 @@ def fe_options(problem: Problem, load_case: str) -> dict:
     st = stations(problem)
     cutoff = (default_cutoff_hz(problem.load) if o.mdf.cutoff_frequency == "auto"
               else float(o.mdf.cutoff_frequency))
-    n = first_modes(b.beam, 16, 12).n_modes
-    damping = [b.damping_of_mode(k + 1) for k in range(n)] if b.mode_damping else b.damping
+    # one ratio per mode for as many modes as any mesh of the convergence loop can have
+    n_dof_max = 2 * (o.mdf.max_elements * len(b.beam.spans) + 1) + 64
+    damping = ([b.damping_of_mode(k + 1) for k in range(n_dof_max)] if b.mode_damping
+               else b.damping)
     kw = dict(response_points=st.response_points, damping=damping, startup=o.mdf.startup,
               ramp_time=o.mdf.ramp_time, mass_matrix=o.mdf.mass_matrix, cutoff_hz=cutoff)
     if load_case == "stationary":
@@ -36,21 +47,18 @@ def fe_options(problem: Problem, load_case: str) -> dict:
     return kw
 
 
-def _pad_damping(kw: dict, n_modes: int) -> dict:
-    d = kw["damping"]
-    if isinstance(d, list):
-        kw = kw | {"damping": (d + [d[-1]] * n_modes)[: max(n_modes, len(d))]}
-    return kw
-
-
-def choose_step_frequency(problem: Problem, f1: float, analysis) -> float:
-    """The step frequency by the problem's rule; ``analysis(fs) -> peak`` for ``worst``."""
-    rule = problem.options.step_frequency
-    if rule == "worst":
-        return maximise_over_range(analysis, f1, problem.load)[0]
-    if rule == "resonant":
-        return resonant_step_frequency(f1, problem.load).step_frequency
-    return float(rule)
+def _samples_estimate(problem: Problem, f1: float, load_case: str) -> float:
+    """Rough size of one FE time history (40 samples per period of the fastest component)."""
+    o, load = problem.options, problem.load
+    zeta = problem.bridge.damping_of_mode(1)
+    if load_case == "stationary":
+        d = o.stationary_duration
+        duration = math.log(1e3) / (zeta * 2 * math.pi * f1) if d == "auto" else float(d)
+    else:
+        lo = load.step_range[0]
+        duration = problem.bridge.beam.total_length / max(problem.speeds(lo), 1e-3)
+    f_fast = max(f1, max(h.order for h in load.harmonics) * load.step_range[1])
+    return 40.0 * f_fast * duration
 
 
 def to_method_result(name: str, load_case: str, r: MdfResult, problem: Problem, f1: float,
@@ -92,7 +100,8 @@ def fe_solve(problem: Problem, load_case: str, *, name: str, n_modes: int | None
     """
     beam, o = problem.bridge.beam, problem.options
     f1 = float(first_modes(beam, 64).frequencies[0])
-    kw = _pad_damping(fe_options(problem, load_case), 64)
+    kw = fe_options(problem, load_case)
+    check_samples(_samples_estimate(problem, f1, load_case), "bridge")
     if n_modes is not None:
         kw = kw | {"n_modes": n_modes, "cutoff_hz": None}
     fun = ANALYSES[load_case]
@@ -101,9 +110,14 @@ def fe_solve(problem: Problem, load_case: str, *, name: str, n_modes: int | None
         return fun(beam, problem.load, fs, elements_per_span=o.mdf.search_elements,
                    **kw).peak_acceleration
 
-    fs = choose_step_frequency(problem, f1, peak)
-    r = mdf_response(beam, problem.load, fs, load_case, tol=o.mdf.tolerance,
-                     start=o.mdf.start_elements, max_elements_per_span=o.mdf.max_elements, **kw)
+    fs = choose_step_frequency(o.step_frequency, f1, problem.load, peak)
+    try:
+        r = mdf_response(beam, problem.load, fs, load_case, tol=o.mdf.tolerance,
+                         start=o.mdf.start_elements, max_elements_per_span=o.mdf.max_elements,
+                         **kw)
+    except ConvergenceError as exc:
+        raise ModelError(f"{exc}; raise analysis.mdf.max_elements or the tolerance",
+                         "analysis.mdf") from None
     extra = {"search_elements_per_span": o.mdf.search_elements}
     if o.mdf.cross_check == "newmark":
         nm = newmark_response(beam, problem.load, fs, case=load_case,
@@ -115,7 +129,10 @@ def fe_solve(problem: Problem, load_case: str, *, name: str, n_modes: int | None
     where = (f"walker at {st.position:g} m ({st.chosen}); " if load_case == "stationary"
              else "walker crosses the whole bridge; ")
     where += f"response at {', '.join(f'{x:g}' for x in st.response_points)} m"
-    return to_method_result(name, load_case, r, problem, f1, assumptions + (where,), extra)
+    from footcheck.solvers.gsdf import step_frequency_notes
+
+    return to_method_result(name, load_case, r, problem, f1,
+                            assumptions + (where,) + step_frequency_notes(fs, problem), extra)
 
 
 class MdfSolver:

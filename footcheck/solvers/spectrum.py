@@ -17,26 +17,13 @@ import math
 
 import numpy as np
 
-from footcheck.problem import Problem, natural_frequency_ss
+from footcheck.problem import Problem
 from footcheck.solvers.base import MethodResult
+from footcheck.solvers.layout import first_mode_gsdf
 from footcheck.spectrum import pseudo_force_spectrum
 
 #: Frequency step (Hz) of the spectrum read with ``spectrum_reading: grid`` (paper, Fig. 3).
 GRID_STEP = 0.01
-
-
-def gsdf_frequency_and_mass(problem: Problem) -> tuple[float, float, str]:
-    """f1 (Hz) and the GSDF mass m_bar (kg) of the bridge, with how they were found."""
-    b = problem.bridge
-    if b.is_simple_span:
-        return (natural_frequency_ss(b.span, b.flexural_stiffness, b.mass), b.mass * b.span / 2,
-                "m_bar = m L / 2 (paper, Table 5)")
-    from footcheck.fe.modal import modal_gsdf
-    from footcheck.solvers.layout import first_modes, stations
-
-    basis = first_modes(b.beam, 64)
-    g = modal_gsdf(basis, stations(problem).position)
-    return float(basis.frequencies[0]), g.mass, "m_bar = modal mass of the FE first mode"
 
 
 def grid_bracket(f1: float, step: float = GRID_STEP) -> np.ndarray:
@@ -54,9 +41,11 @@ class SpectrumSolver:
 
     def solve(self, problem: Problem, load_case: str) -> MethodResult:
         o = problem.options
-        f1, m_bar, mass_note = gsdf_frequency_and_mass(problem)
-        zeta = problem.bridge.damping
-        rule = o.step_frequency if o.step_frequency in ("worst", "resonant") else "worst"
+        f1, m_bar, mass_note = first_mode_gsdf(problem)
+        zeta = problem.bridge.damping_of_mode(1)
+        rule = o.step_frequency
+        if rule not in ("worst", "resonant"):  # the spec refuses this combination
+            raise ValueError(f"step-frequency rule {rule!r} does not apply to a spectrum")
         freqs = grid_bracket(f1) if o.spectrum_reading == "grid" else np.array([f1])
         duration = o.stationary_duration if o.stationary_duration == "auto" else float(
             o.stationary_duration)
@@ -66,8 +55,6 @@ class SpectrumSolver:
         k = int(np.argmin(np.abs(freqs - f1)))
         notes = ["stationary walker; F(f, zeta) independent of the mass (paper, Section 2.5)",
                  mass_note]
-        if rule != o.step_frequency:
-            notes.append("a fixed step frequency does not apply to a spectrum: worst case used")
         return MethodResult(
             method=self.name, load_case=load_case, natural_frequency_hz=f1,
             step_frequency_hz=float(spec.step_frequency[0, k]),

@@ -47,6 +47,7 @@ class SpecError(Exception):
 class _Marks:
     key: tuple[int, int] | None
     value: tuple[int, int]
+    mapping: bool = False
 
 
 def _pos(mark) -> tuple[int, int]:
@@ -58,7 +59,7 @@ def _build(node, path: Path, marks: dict, dup: list, key_mark=None):
 
     ``dup`` collects ``(path, (line, col), message)`` for duplicate and non-string keys.
     """
-    marks[path] = _Marks(key_mark, _pos(node.start_mark))
+    marks[path] = _Marks(key_mark, _pos(node.start_mark), isinstance(node, yaml.MappingNode))
     if isinstance(node, yaml.MappingNode):
         out = {}
         for k_node, v_node in node.value:
@@ -81,10 +82,7 @@ def _build(node, path: Path, marks: dict, dup: list, key_mark=None):
 
 
 def _scalar(node):
-    loader = yaml.SafeLoader("")
-    if isinstance(node, yaml.ScalarNode):
-        return loader.construct_object(node, deep=True)
-    return loader.construct_object(node, deep=True)
+    return yaml.SafeLoader("").construct_object(node, deep=True)
 
 
 def _model_at(path: Path) -> type[BaseModel] | None:
@@ -171,6 +169,34 @@ def _get(data, path: Path):
     return data
 
 
+def _named_path(msg: str, data) -> tuple[Path, str]:
+    """Split ``"@a.b.0: text"`` into the existing part of path ``a.b.0`` and ``text``."""
+    head, _, text = msg[1:].partition(": ")
+    want = tuple(int(p) if p.isdigit() else p for p in head.split("."))
+    return _resolve(want, data)[0], text
+
+
+def position(marks: dict, path: Path) -> tuple[int, int]:
+    """Line and column of the value at ``path``, or of its nearest existing parent."""
+    while path and path not in marks:
+        path = path[:-1]
+    m = marks.get(path, marks[()])
+    if not path:
+        return 1, 1
+    return m.key if m.mapping and m.key else m.value  # a section by its key, as above
+
+
+def locate(text: str, dotted: str) -> tuple[int, int]:
+    """Line and column of field ``dotted`` (e.g. ``analysis.time_step``) in spec ``text``.
+
+    Used to place errors found after validation (:class:`footcheck.errors.ModelError`).
+    """
+    marks: dict = {}
+    _build(yaml.compose(text, Loader=yaml.SafeLoader), (), marks, [])
+    path = tuple(int(p) if p.isdigit() else p for p in dotted.split(".")) if dotted else ()
+    return position(marks, path)
+
+
 def _dotted(path: Path) -> str:
     return ".".join(str(p) for p in path)
 
@@ -235,7 +261,11 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
             else:
                 m = marks.get(path[:-1], marks[()])
                 pos = m.key or m.value  # the mapping that lacks the field, by its key
-            problems.append(Problem(filename, *pos, _dotted(path), _message(err, path, exists)))
+            msg = _message(err, path, exists)
+            if msg.startswith("@"):  # a model-level check naming the field it concerns
+                path, msg = _named_path(msg, data)
+                pos = position(marks, path)
+            problems.append(Problem(filename, *pos, _dotted(path), msg))
         problems.sort(key=lambda p: (p.line, p.col))
         raise SpecError(problems) from None
     if problems:

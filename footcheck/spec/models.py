@@ -154,7 +154,9 @@ class BridgeSpec(_Section):
     point_masses: list[PointMassSpec] = Field(default_factory=list)
     damping: DampingRatio = Field(description="damping ratio of every mode, e.g. 1 %")
     mode_damping: list[DampingRatio] | None = Field(
-        None, description="damping ratio per mode from mode 1 (MDF); later modes take `damping`")
+        None, min_length=1, max_length=100,
+        description="damping ratio per mode from mode 1 (every method); later modes take "
+                    "`damping`")
 
     @model_validator(mode="after")
     def _layout(self) -> BridgeSpec:
@@ -202,10 +204,17 @@ class BridgeSpec(_Section):
         return list(self.supports) if self.supports is not None else ["pinned"] + ["roller"] * n
 
 
+def _phase(v: float) -> float:
+    if abs(v) > 2 * math.pi + 1e-9:
+        raise ValueError(f"phase {v:g} rad exceeds 2 pi; give degrees with their unit, "
+                         "e.g. '90 deg'")
+    return v
+
+
 class HarmonicSpec(Strict):
     order: int | None = Field(None, ge=1, le=10, description="harmonic number i (default: position)")
     dlf: Dlf
-    phase: Angle = 0.0
+    phase: Annotated[Angle, AfterValidator(lambda v: _phase(v))] = 0.0
 
 
 class SpeedPoint(Strict):
@@ -243,6 +252,15 @@ class PedestrianSpec(Strict):
         orders = [h.order or k + 1 for k, h in enumerate(self.harmonics)]
         if len(set(orders)) != len(orders):
             raise ValueError(f"harmonic orders repeat: {orders}")
+        if not any(h.dlf > 0 for h in self.harmonics):
+            raise ValueError("every dynamic load factor is zero: the walker exerts no force")
+        from footcheck.loads.walking import SpeedTable
+
+        table = SpeedTable(tuple(fs), tuple(p.speed for p in self.speed_table))
+        for f in (lo, hi):
+            if table(f) <= 0:
+                raise ValueError(f"speed_table extrapolates to a speed of {table(f):.3g} m/s at "
+                                 f"{f:g} Hz, inside step_frequency_range: give more points")
         return self
 
 
@@ -271,6 +289,13 @@ class MdfSpec(Strict):
         "none", description="also integrate the full FE system with Newmark and report both")
     cross_check_time_step: Duration = 1e-3
 
+    @model_validator(mode="after")
+    def _mesh_range(self) -> MdfSpec:
+        if self.start_elements > self.max_elements:
+            raise ValueError(f"start_elements ({self.start_elements}) exceeds max_elements "
+                             f"({self.max_elements})")
+        return self
+
 
 class AnalysisSpec(Strict):
     """Modelling choices. ``preset: paper`` fills every unset choice with the paper's.
@@ -283,7 +308,6 @@ class AnalysisSpec(Strict):
     step_frequency: Annotated[
         str | float, _choice_or_quantity(("resonant", "worst"), u.FREQUENCY, "1.9 Hz"), Pos_or_rule
     ] | None = None
-    resonance_fallback: Literal["nearest"] | None = None
     stationary_duration: Annotated[
         str | float, _choice_or_quantity(("auto",), u.TIME, "40 s"), Pos_or_rule
     ] | None = None
@@ -301,6 +325,17 @@ class AnalysisSpec(Strict):
         Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]] = "auto"
     mdf: MdfSpec = Field(default_factory=MdfSpec)
 
+    @model_validator(mode="after")
+    def _consistent(self) -> AnalysisSpec:
+        if isinstance(self.time_step, float) and self.integrator != "newmark":
+            raise ValueError("@analysis.time_step: a time step applies to integrator: newmark "
+                             "only (the exact integrator needs none)")
+        if isinstance(self.stationary_duration, float) and not (
+                1.0 <= self.stationary_duration <= 3600.0):
+            raise ValueError("@analysis.stationary_duration: must lie between 1 s and 3600 s, "
+                             f"got {self.stationary_duration:g} s")
+        return self
+
 
 class UserCriterion(Strict):
     name: str = Field(min_length=1)
@@ -312,14 +347,15 @@ LoadCase = Literal["stationary", "moving"]
 
 
 def _known_method(name: str) -> str:
-    from footcheck.solvers.registry import SOLVERS
+    from footcheck.solvers.names import METHOD_NAMES
 
-    if name not in SOLVERS:
+    if name not in METHOD_NAMES:
         import difflib
 
-        near = difflib.get_close_matches(name, list(SOLVERS), n=1)
+        near = difflib.get_close_matches(name, list(METHOD_NAMES), n=1)
         hint = f"did you mean {near[0]!r}? " if near else ""
-        raise ValueError(f"unknown method {name!r}; {hint}valid methods: {', '.join(SOLVERS)}")
+        raise ValueError(
+            f"unknown method {name!r}; {hint}valid methods: {', '.join(METHOD_NAMES)}")
     return name
 
 
@@ -355,6 +391,14 @@ def _known_criterion(v: object) -> object:
     return v
 
 
+def _unique_criteria(refs: list) -> list:
+    names = [r if isinstance(r, str) else r.name for r in refs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ValueError(f"criterion listed twice: {', '.join(dup)}")
+    return refs
+
+
 def _criterion_kind(v: object) -> str:
     return "named" if isinstance(v, str) else "user"
 
@@ -382,18 +426,28 @@ class Spec(Strict):
                        AfterValidator(_unique)] = Field(
         default_factory=_default_methods, min_length=1)
     analysis: AnalysisSpec = Field(default_factory=AnalysisSpec)
-    criteria: list[CriterionRef] = Field(default_factory=lambda: ["en1990"])
+    criteria: Annotated[list[CriterionRef], AfterValidator(_unique_criteria)] = Field(
+        default_factory=lambda: ["en1990"], min_length=1)
 
     @model_validator(mode="after")
     def _stations_on_bridge(self) -> Spec:
         total = sum(sp.length for sp in self.bridge.span_list())
         a = self.analysis
         if isinstance(a.load_position, float) and a.load_position > total * (1 + 1e-12):
-            raise ValueError(f"analysis.load_position {a.load_position:g} m lies beyond the "
+            raise ValueError(f"@analysis.load_position: {a.load_position:g} m lies beyond the "
                              f"bridge end {total:g} m")
         if not isinstance(a.response_points, str):
             beyond = [x for x in a.response_points if x > total * (1 + 1e-12)]
             if beyond:
-                raise ValueError(f"analysis.response_points {beyond} lie beyond the bridge end "
-                                 f"{total:g} m")
+                raise ValueError(f"@analysis.response_points: {beyond} m lie beyond the bridge "
+                                 f"end {total:g} m")
+        if "spectrum" in self.methods and isinstance(a.step_frequency, float):
+            raise ValueError("@analysis.step_frequency: a fixed step frequency has no meaning "
+                             "for method 'spectrum' (a curve over all bridge frequencies); "
+                             "use 'worst' or 'resonant', or drop 'spectrum' from methods")
+        from footcheck.solvers.names import STATIONARY_ONLY
+
+        if "stationary" not in self.load_cases and set(self.methods) <= set(STATIONARY_ONLY):
+            raise ValueError(f"@load_cases: {', '.join(self.methods)} treat only the stationary "
+                             "case; add 'stationary' to load_cases or a method for 'moving'")
         return self

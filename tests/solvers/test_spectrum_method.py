@@ -1,7 +1,5 @@
 """The ``spectrum`` method of ``analyse`` (paper, Eq. 5)."""
 
-import dataclasses
-
 import pytest
 
 from footcheck.loads.walking import murray_table2, murray_table3
@@ -44,9 +42,18 @@ def test_pseudo_force_is_mass_independent():
     assert heavy.peak_acceleration == pytest.approx(light.peak_acceleration / 2, rel=1e-9)
 
 
-def test_fixed_step_frequency_falls_back_to_worst_and_says_so():
-    p = problem(Bridge.simple_span(30, EI, M, 0.01), step_frequency=1.9)
-    r = SpectrumSolver().solve(p, "stationary")
-    assert r.details["step_frequency_rule"] == "worst"
-    assert any("fixed step frequency" in a for a in r.assumptions)
-    assert dataclasses.is_dataclass(r)
+def test_fixed_step_frequency_with_spectrum_is_an_input_error():
+    from footcheck.spec import SpecError, load_spec
+
+    text = """\
+name: s
+bridge: {span: 30 m, EI: 5e9, mass: 1000, damping: 1 %}
+methods: [spectrum]
+analysis:
+  step_frequency: 1.9 Hz
+"""
+    with pytest.raises(SpecError) as exc:
+        load_spec(text, "s.yaml")
+    (p,) = exc.value.problems
+    assert (p.line, p.col, p.path) == (5, 19, "analysis.step_frequency")
+    assert "no meaning for method 'spectrum'" in p.message
