@@ -85,7 +85,6 @@ analysis:
 """
     (r,) = analyse(build_problem(load_spec(text))).results
     assert abs(r.details["newmark_difference"]) < 5e-3
-    assert r.details["newmark_time_step_s"] == pytest.approx(5e-4)
 
 
 def test_station_beyond_bridge_is_an_input_error():

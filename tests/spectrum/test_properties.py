@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from paper_bridges import TABLE7
 
 from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
 from footcheck.loads.step_frequency import resonant_step_frequency
@@ -81,14 +82,47 @@ def test_steady_duration_is_the_steady_state_peak():
     assert sp.pseudo_force[0, 0] == pytest.approx(350.0 / 0.04, rel=1e-9)
 
 
+def steady_state_peak(f: float, zeta: float, m_bar: float, fs: float, n: int = 8000) -> float:
+    """Closed-form steady-state peak |a| (m/s^2) of the GSDF under Table 2 at step frequency fs.
+
+    a_ss(t) = sum_j Re(-W_j^2 A_j H(W_j) exp(i (W_j t + theta_j))), H(W) = 1 / (m_bar
+    (omega^2 - W^2 + 2 i zeta omega W)) (docs of footcheck.dynamics.sdof); every W_j is a
+    multiple of 2 pi fs, so a_ss has period 1 / fs and one period, sampled at ``n``
+    points, holds its peak. The sampled crest lies within half a sample of the true one;
+    for the fastest component (4 fs, 4 cycles per period) that under-reads it by at most
+    1 - cos(4 pi / n) ~ 1.2e-6 at n = 8000.
+    """
+    amp, w, theta = murray_table2().components(fs)
+    omega = 2 * math.pi * f
+    h = 1.0 / (m_bar * (omega**2 - w**2 + 2j * zeta * omega * w))
+    t = np.linspace(0.0, 1.0 / fs, n, endpoint=False)
+    a = np.real(np.exp(1j * (np.multiply.outer(t, w) + theta)) @ (-(w**2) * amp * h))
+    return float(np.max(np.abs(a)))
+
+
 def test_detuned_transient_overshoots_steady_state():
-    # f = 6.71 Hz, f_s = 2.2 Hz (third harmonic at 6.6 Hz): the start-up beat overshoots
-    # the steady state (brief: ~0.362 vs 0.303 m/s^2 for m L/2 = 829 * 15 / 2 kg)
-    m_bar = 829.0 * 15 / 2
-    rest = pseudo_force_spectrum([6.7092], [0.01]).pseudo_force[0, 0] / m_bar
-    steady = pseudo_force_spectrum([6.7092], [0.01], duration="steady").pseudo_force[0, 0]
-    assert rest == pytest.approx(0.362, abs=0.0015)
-    assert steady / m_bar == pytest.approx(0.303, abs=0.0015)
+    # f = 6.7092 Hz (the 15 m bridge), worst f_s = 2.2 Hz (third harmonic at 6.6 Hz, just
+    # below f): from rest the start-up beat overshoots the steady state.
+    f, zeta, m_bar = 6.7092, 0.01, 829.0 * 15 / 2  # GSDF mass m L / 2 (paper, Tables 4, 5)
+    rest = pseudo_force_spectrum([f], [zeta]).pseudo_force[0, 0] / m_bar
+    sp = pseudo_force_spectrum([f], [zeta], duration="steady")
+    steady = sp.pseudo_force[0, 0] / m_bar
+    # expected steady state: the closed form, worst over the walking range on the engine's
+    # step tolerance (0.001 Hz). The range holds the engine's f_s to within that tolerance;
+    # at an interior crest the peak is flat (error second order in 0.001 Hz), at a range
+    # end (here 2.2 Hz) both grids hold it exactly.
+    lo, hi = murray_table2().step_range
+    grid = np.linspace(lo, hi, round((hi - lo) / sp.step_tolerance) + 1)
+    peaks = np.array([steady_state_peak(f, zeta, m_bar, fs) for fs in grid])
+    k = int(np.argmax(peaks))
+    assert sp.step_frequency[0, 0] == pytest.approx(grid[k], abs=sp.step_tolerance)
+    # rel 1e-5: the sampling error above (<= 1.2e-6) and the step-frequency grid, with
+    # room for the engine's Newton polish of the crest (exact to rounding)
+    assert steady == pytest.approx(peaks[k], rel=1e-5)
+    # from rest: the paper's Table 7 GSDF V1 value for 15 m, which is this transient peak
+    # (docs/modelling-choices.md, 2); 1.5 % as in tests/validation/test_paper.py
+    assert rest == pytest.approx(TABLE7[("gsdf", "stationary")][15], rel=0.015)
+    assert rest > 1.1 * steady  # the overshoot (0.362 vs 0.303 m/s^2)
 
 
 def test_resonant_rule_uses_the_step_frequency_rule():
