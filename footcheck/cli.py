@@ -203,7 +203,7 @@ def _damping_list(text: str) -> list[float]:
     return sorted(values)
 
 
-def _frequency_grid(f_min: float, f_max: float, f_step: float):
+def _frequency_grid(f_min: float, f_max: float, f_step: float, n_damping: int = 1):
     import numpy as np
 
     for name, v in (("--f-min", f_min), ("--f-max", f_max), ("--f-step", f_step)):
@@ -212,9 +212,10 @@ def _frequency_grid(f_min: float, f_max: float, f_step: float):
     if not f_min < f_max:
         raise _Usage(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)")
     n = math.floor((f_max - f_min) / f_step * (1 + 1e-12) + 1e-9) + 1
-    if n > MAX_SPECTRUM_POINTS:
-        raise _Usage(f"{n} frequencies from {f_min:g} to {f_max:g} Hz by {f_step:g} Hz; "
-                     f"at most {MAX_SPECTRUM_POINTS} (use a larger --f-step)")
+    if n * n_damping > MAX_SPECTRUM_POINTS:
+        raise _Usage(f"{n} frequencies from {f_min:g} to {f_max:g} Hz by {f_step:g} Hz times "
+                     f"{n_damping} damping ratio(s) make {n * n_damping} points; at most "
+                     f"{MAX_SPECTRUM_POINTS} (use a larger --f-step or fewer ratios)")
     grid = np.round(f_min + f_step * np.arange(n), 10)
     if np.any(np.diff(grid) <= 0):
         raise _Usage(f"--f-step: {f_step:g} Hz is too small to resolve (rounded to 1e-10 Hz)")
@@ -290,19 +291,20 @@ def _check_target(path: Path, option: str) -> None:
 
 
 def _write_figure_atomic(spectrum, path: Path) -> None:
-    """Write the figure through a temporary file (same folder and extension), then rename."""
-    from footcheck.spectrum.plot import plot_spectrum
+    """Render the figure, then write it through a temporary file (same folder) and rename."""
+    from footcheck.spectrum.plot import figure_format, plot_spectrum
 
+    with warnings.catch_warnings():  # matplotlib layout warnings are not the user's
+        warnings.simplefilter("ignore", UserWarning)
+        image = plot_spectrum(spectrum, figure_format(path))
     path = path.resolve()
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
     try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(image)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have made
-        with warnings.catch_warnings():  # matplotlib layout warnings are not the user's
-            warnings.simplefilter("ignore", UserWarning)
-            plot_spectrum(spectrum, tmp)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -348,7 +350,7 @@ def spectrum(
 
     try:
         dampings = _damping_list(damping)
-        grid = _frequency_grid(f_min, f_max, f_step)
+        grid = _frequency_grid(f_min, f_max, f_step, len(dampings))
         load_duration = _duration(duration, moving)
         if moving and span is None:
             raise _Usage("--moving needs --span, the span the walker crosses (e.g. --span 30)")

@@ -7,6 +7,7 @@ optional dependency (``pip install footcheck[plot]``) imported only when a figur
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 from footcheck.spectrum.result import PseudoForceSpectrum
@@ -31,29 +32,30 @@ def _pyplot():
     return plt
 
 
+def figure_format(path: str | Path) -> str:
+    """``"png"`` or ``"svg"`` from a file name; ValueError for any other extension."""
+    fmt = Path(path).suffix.lower().lstrip(".")
+    if fmt not in FORMATS:
+        raise ValueError(f"unsupported figure format {Path(path).suffix!r}; valid: .png, .svg")
+    return fmt
+
+
 def plot_spectrum(
-    spectrum: PseudoForceSpectrum, path: str | Path, *, title: str | None = None
-) -> Path:
-    """Write the spectrum figure to ``path``; PNG or SVG chosen by the file extension.
+    spectrum: PseudoForceSpectrum, fmt: str = "png", *, title: str | None = None
+) -> bytes:
+    """The spectrum figure (like the paper's Fig. 3) as PNG or SVG bytes; no file is written.
 
     Parameters
     ----------
     spectrum : PseudoForceSpectrum
         Result of :func:`footcheck.spectrum.pseudo_force_spectrum` (or the moving one).
-    path : str or Path
-        Output file, ``.png`` or ``.svg``.
+    fmt : {"png", "svg"}
+        Image format (:func:`figure_format` reads it from a file name).
     title : str, optional
         Figure title; default describes the load and the rule.
-
-    Returns
-    -------
-    Path
-        The written file.
     """
-    path = Path(path)
-    fmt = path.suffix.lower().lstrip(".")
     if fmt not in FORMATS:
-        raise ValueError(f"unsupported figure format {path.suffix!r}; valid: .png, .svg")
+        raise ValueError(f"unsupported figure format {fmt!r}; valid: png, svg")
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     try:
@@ -95,7 +97,8 @@ def plot_spectrum(
             )
         ax.set_title(title, fontsize=10, pad=14)
         fig.tight_layout()
-        fig.savefig(path, format=fmt, dpi=150)
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=150)
     finally:
         plt.close(fig)
-    return path
+    return buf.getvalue()
