@@ -1,7 +1,8 @@
 """Time footcheck's MDF path against plain Newmark time stepping of the full FE system.
 
 Run: ``python benchmarks/bench_mdf.py``. For the paper's five bridges (Table 4, 1 %
-damping, Table 2 load, step frequencies as in tests/fe/test_paper_mdf.py) it runs
+damping, Table 2 load, the step frequencies that reproduce the paper: f1/i for the resonant
+harmonic at 20, 30, 35 m and 2.2 Hz at 15, 25 m, docs/modelling-choices.md) it runs
 
 * MDF V1 (walker on the spot at mid-span) and V2 (crossing) with the default path,
   :func:`footcheck.fe.response.mdf_response` (mesh doubled from 4 elements per span
@@ -14,7 +15,7 @@ damping, Table 2 load, step frequencies as in tests/fe/test_paper_mdf.py) it run
   at that step is timed.
 
 Prints per bridge and case: peaks, Newmark step, times, and the speed ratio
-(Newmark time / MDF time). Times are the best of ``REPEAT`` runs.
+(Newmark time / MDF time). Times are the best of ``REPEAT`` runs, for both.
 """
 
 from __future__ import annotations
@@ -82,7 +83,6 @@ def main() -> None:
                 lambda m=model, f=fs, c=case, h=dt, n=n_el: newmark_response(
                     m, load, f, case=c, dt=h, elements_per_span=n
                 ),
-                repeat=1,
             )
             total_mdf += t_mdf
             total_nm += t_nm
