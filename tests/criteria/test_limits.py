@@ -45,3 +45,10 @@ def test_check_statuses():
     r = check(c, 0.6, 3.0)
     assert r.status == "fail" and r.utilisation == pytest.approx(1.2)
     assert check(CRITERIA["en1990"], 0.9, 6.0).status == "not-required"
+
+
+def test_value_equal_to_limit_passes():
+    # a comfort class is met when the peak is at most its bound (docs/criteria.md)
+    r = check(user_limit("owner", 0.5), 0.5, 3.0)
+    assert r.utilisation == pytest.approx(1.0) and r.status == "pass"
+    assert check(user_limit("owner", 0.5), 0.5000001, 3.0).status == "fail"
