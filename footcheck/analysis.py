@@ -21,16 +21,32 @@ def analyse(problem: Problem, file: str = "") -> BridgeReport:
         cases = [c for c in problem.load_cases if c in solver.load_cases]
         for case in problem.load_cases:
             if case not in cases:
-                skipped.append(Skipped(name, case, f"{solver.title} treats only the "
-                                       f"{' and '.join(solver.load_cases)} load case"))
+                skipped.append(
+                    Skipped(
+                        name,
+                        case,
+                        f"{solver.title} treats only the "
+                        f"{' and '.join(solver.load_cases)} load case",
+                    )
+                )
         results.extend(solver.solve(problem, case) for case in cases)
     if not results:  # the spec refuses such a combination
         raise ValueError("no method treats the requested load cases")
-    f1 = next((r.natural_frequency_hz for r in results if r.method in ("mdf", "gsdf")),
-              results[0].natural_frequency_hz)
+    f1 = next(
+        (r.natural_frequency_hz for r in results if r.method in ("mdf", "gsdf")),
+        results[0].natural_frequency_hz,
+    )
     gov = max(results, key=lambda r: r.peak_acceleration)
-    checks = [check(crit, gov.peak_acceleration, f1, f"{gov.method}/{gov.load_case}")
-              for crit in problem.criteria]
-    return BridgeReport(file=file, name=problem.name, natural_frequency_hz=f1,
-                        results=tuple(results), checks=tuple(checks), skipped=tuple(skipped),
-                        options=problem.options)
+    checks = [
+        check(crit, gov.peak_acceleration, f1, f"{gov.method}/{gov.load_case}")
+        for crit in problem.criteria
+    ]
+    return BridgeReport(
+        file=file,
+        name=problem.name,
+        natural_frequency_hz=f1,
+        results=tuple(results),
+        checks=tuple(checks),
+        skipped=tuple(skipped),
+        options=problem.options,
+    )

@@ -67,7 +67,10 @@ def _write_atomic(path: Path, text: str) -> None:
 def _internal(exc: BaseException, debug: bool) -> typer.Exit:
     if debug:
         traceback.print_exception(exc, file=sys.stderr)
-    _err(f"footcheck: internal error: {type(exc).__name__}: {exc} (rerun with --debug for a traceback)")
+    _err(
+        f"footcheck: internal error: {type(exc).__name__}: {exc} "
+        "(rerun with --debug for a traceback)"
+    )
     return typer.Exit(EXIT_INTERNAL)
 
 
@@ -83,9 +86,12 @@ def _emit(text: str, output: Path | None) -> None:
 def analyse(
     files: Annotated[list[Path], typer.Argument(help="Bridge spec YAML file(s).")],
     format: Annotated[Format, typer.Option("--format", "-f", help="Report format.")] = Format.text,
-    output: Annotated[Path | None, typer.Option("--output", "-o",
-                                                help="Write the report to this file.")] = None,
-    history: Annotated[bool, typer.Option(help="Include acceleration time histories (json).")] = False,
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="Write the report to this file.")
+    ] = None,
+    history: Annotated[
+        bool, typer.Option(help="Include acceleration time histories (json).")
+    ] = False,
     width: Annotated[int, typer.Option(help="Width of the text report.")] = 120,
     debug: Annotated[bool, typer.Option(help="Show tracebacks of internal errors.")] = False,
 ) -> None:
@@ -127,8 +133,9 @@ def analyse(
                 _err(str(p))
             raise typer.Exit(EXIT_INPUT)
         report = Report(tuple(bridges))
-        out = RENDERERS[format.value](report, history=history, width=width,
-                                      color=output is None and sys.stdout.isatty())
+        out = RENDERERS[format.value](
+            report, history=history, width=width, color=output is None and sys.stdout.isatty()
+        )
         _emit(out, output)
     except typer.Exit:
         raise
@@ -189,14 +196,16 @@ def _damping_list(text: str) -> list[float]:
 
     items = [t.strip() for t in text.split(",")]
     if not text.strip() or any(not t for t in items):
-        raise _Usage(f"--damping: expected a comma-separated list such as 0.01,0.02 or 1%,2%, "
-                     f"got {text!r}")
+        raise _Usage(
+            f"--damping: expected a comma-separated list such as 0.01,0.02 or 1%,2%, got {text!r}"
+        )
     values = []
     for t in items:
         z = _quantity(t, units.RATIO, "--damping")
         if not 0.0 < z < 1.0:
-            raise _Usage(f"--damping: damping ratio must lie in (0, 1), got {t!r} "
-                         "(write 1% or 0.01)")
+            raise _Usage(
+                f"--damping: damping ratio must lie in (0, 1), got {t!r} (write 1% or 0.01)"
+            )
         values.append(z)
     if len(set(values)) != len(values):
         raise _Usage(f"--damping: a damping ratio is repeated in {text!r}")
@@ -213,9 +222,11 @@ def _frequency_grid(f_min: float, f_max: float, f_step: float, n_damping: int = 
         raise _Usage(f"--f-min ({f_min:g} Hz) must be below --f-max ({f_max:g} Hz)")
     n = math.floor((f_max - f_min) / f_step * (1 + 1e-12) + 1e-9) + 1
     if n * n_damping > MAX_SPECTRUM_POINTS:
-        raise _Usage(f"{n} frequencies from {f_min:g} to {f_max:g} Hz by {f_step:g} Hz times "
-                     f"{n_damping} damping ratio(s) make {n * n_damping} points; at most "
-                     f"{MAX_SPECTRUM_POINTS} (use a larger --f-step or fewer ratios)")
+        raise _Usage(
+            f"{n} frequencies from {f_min:g} to {f_max:g} Hz by {f_step:g} Hz times "
+            f"{n_damping} damping ratio(s) make {n * n_damping} points; at most "
+            f"{MAX_SPECTRUM_POINTS} (use a larger --f-step or fewer ratios)"
+        )
     grid = np.round(f_min + f_step * np.arange(n), 10)
     if np.any(np.diff(grid) <= 0):
         raise _Usage(f"--f-step: {f_step:g} Hz is too small to resolve (rounded to 1e-10 Hz)")
@@ -227,8 +238,10 @@ def _duration(text: str | None, moving: bool) -> str | float:
 
     if moving:
         if text is not None:
-            raise _Usage("--duration does not apply with --moving: the load lasts the "
-                         "crossing time t_d = L / v")
+            raise _Usage(
+                "--duration does not apply with --moving: the load lasts the "
+                "crossing time t_d = L / v"
+            )
         return "crossing"
     text = "auto" if text is None else text.strip()
     if text in ("auto", "steady"):
@@ -238,8 +251,9 @@ def _duration(text: str | None, moving: bool) -> str | float:
     except _Usage:
         seconds = math.nan
     if not seconds > 0:
-        raise _Usage(f"--duration: expected auto, steady or a positive number of seconds, "
-                     f"got {text!r}")
+        raise _Usage(
+            f"--duration: expected auto, steady or a positive number of seconds, got {text!r}"
+        )
     return seconds
 
 
@@ -313,35 +327,62 @@ def _write_figure_atomic(spectrum, path: Path) -> None:
 
 @app.command()
 def spectrum(
-    damping: Annotated[str, typer.Option(
-        help="Damping ratios, comma-separated, each in (0, 1): 0.01,0.02 or 1%,2%.")
+    damping: Annotated[
+        str,
+        typer.Option(help="Damping ratios, comma-separated, each in (0, 1): 0.01,0.02 or 1%,2%."),
     ] = "0.005,0.01,0.02,0.03,0.05",
     f_min: Annotated[float, typer.Option("--f-min", help="Lowest natural frequency (Hz).")] = 1.0,
     f_max: Annotated[float, typer.Option("--f-max", help="Highest natural frequency (Hz).")] = 10.0,
     f_step: Annotated[float, typer.Option("--f-step", help="Frequency step (Hz).")] = 0.01,
-    weight: Annotated[str | None, typer.Option(
-        help="Pedestrian weight, e.g. '0.70 kN' or 700 (N). Default 0.70 kN (paper, "
-             "Section 2.1), or the --spec file's.")] = None,
-    spec_file: Annotated[Path | None, typer.Option(
-        "--spec", help="Take the pedestrian block (weight, harmonics, step range, speed "
-                       "table) from this bridge spec YAML.")] = None,
-    rule: Annotated[StepRule, typer.Option(
-        help="Step frequency: the worst over the walking range, or the resonant f/i.")
+    weight: Annotated[
+        str | None,
+        typer.Option(
+            help="Pedestrian weight, e.g. '0.70 kN' or 700 (N). Default 0.70 kN (paper, "
+            "Section 2.1), or the --spec file's."
+        ),
+    ] = None,
+    spec_file: Annotated[
+        Path | None,
+        typer.Option(
+            "--spec",
+            help="Take the pedestrian block (weight, harmonics, step range, speed "
+            "table) from this bridge spec YAML.",
+        ),
+    ] = None,
+    rule: Annotated[
+        StepRule,
+        typer.Option(help="Step frequency: the worst over the walking range, or the resonant f/i."),
     ] = StepRule.worst,
-    duration: Annotated[str | None, typer.Option(
-        help="Stationary load duration: auto (transient decayed to 0.1 %), steady, or "
-             "seconds. \\[default: auto]", show_default=False)] = None,
-    moving: Annotated[bool, typer.Option(
-        "--moving", help="Walker crossing the span (load case V2); needs --span.")] = False,
-    span: Annotated[str | None, typer.Option(
-        help="Span of the moving-walker spectrum, e.g. '30 m' or 30 (m).")] = None,
-    format: Annotated[SpectrumFormat, typer.Option(
-        "--format", "-f", help="Report format: text (sampled), csv or json (full resolution).")
+    duration: Annotated[
+        str | None,
+        typer.Option(
+            help="Stationary load duration: auto (transient decayed to 0.1 %), steady, or "
+            "seconds. \\[default: auto]",
+            show_default=False,
+        ),
+    ] = None,
+    moving: Annotated[
+        bool,
+        typer.Option("--moving", help="Walker crossing the span (load case V2); needs --span."),
+    ] = False,
+    span: Annotated[
+        str | None, typer.Option(help="Span of the moving-walker spectrum, e.g. '30 m' or 30 (m).")
+    ] = None,
+    format: Annotated[
+        SpectrumFormat,
+        typer.Option(
+            "--format", "-f", help="Report format: text (sampled), csv or json (full resolution)."
+        ),
     ] = SpectrumFormat.text,
-    output: Annotated[Path | None, typer.Option(
-        "--output", "-o", help="Write the report to this file.")] = None,
-    plot: Annotated[Path | None, typer.Option(
-        help="Also write a Fig. 3-like figure, .png or .svg (needs footcheck\\[plot]).")] = None,
+    output: Annotated[
+        Path | None, typer.Option("--output", "-o", help="Write the report to this file.")
+    ] = None,
+    plot: Annotated[
+        Path | None,
+        typer.Option(
+            help="Also write a Fig. 3-like figure, .png or .svg (needs footcheck\\[plot])."
+        ),
+    ] = None,
     width: Annotated[int, typer.Option(help="Width of the text report.")] = 120,
     debug: Annotated[bool, typer.Option(help="Show tracebacks of internal errors.")] = False,
 ) -> None:
@@ -363,8 +404,10 @@ def spectrum(
                 raise _Usage(f"--span: must be positive, got {span!r}")
         if plot is not None:
             if plot.suffix.lower() not in (".png", ".svg"):
-                raise _Usage(f"--plot {plot}: unsupported figure format "
-                             f"{plot.suffix or '(none)'!r}; valid: .png, .svg")
+                raise _Usage(
+                    f"--plot {plot}: unsupported figure format "
+                    f"{plot.suffix or '(none)'!r}; valid: .png, .svg"
+                )
             _check_target(plot, "--plot")
         if output is not None:
             _check_target(output, "--output")
@@ -390,15 +433,18 @@ def spectrum(
         try:
             if moving:
                 result = moving_pseudo_force_spectrum(
-                    length, grid, dampings, load=load, speed=speeds, rule=rule.value)
+                    length, grid, dampings, load=load, speed=speeds, rule=rule.value
+                )
             else:
                 result = pseudo_force_spectrum(
-                    grid, dampings, load=load, rule=rule.value, duration=load_duration)
+                    grid, dampings, load=load, rule=rule.value, duration=load_duration
+                )
         except SpectrumError as exc:
             _err(f"footcheck: error: {exc}")
             raise typer.Exit(EXIT_INPUT) from None
         text = SPECTRUM_RENDERERS[format.value](
-            result, width=width, color=output is None and sys.stdout.isatty())
+            result, width=width, color=output is None and sys.stdout.isatty()
+        )
         if plot is not None:
             _write_figure_atomic(result, plot)
         _emit(text, output)
@@ -420,8 +466,12 @@ def _version(value: bool) -> None:
 
 @app.callback()
 def _root(
-    version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
-                                          help="Show the version and exit.")] = False,
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="Show the version and exit."
+        ),
+    ] = False,
 ) -> None:
     pass
 

@@ -25,5 +25,8 @@ MAX_SAMPLES = 5_000_000
 def check_samples(n: float, path: str, what: str = "the time history") -> None:
     """Raise :class:`ModelError` if ``what`` would need more than :data:`MAX_SAMPLES` samples."""
     if not n <= MAX_SAMPLES:
-        raise ModelError(f"{what} would need {n:.3g} time samples (at most {MAX_SAMPLES:.0e}); "
-                         "check the span, the load duration and the time step", path)
+        raise ModelError(
+            f"{what} would need {n:.3g} time samples (at most {MAX_SAMPLES:.0e}); "
+            "check the span, the load duration and the time step",
+            path,
+        )

@@ -36,18 +36,25 @@ class Bridge:
     mode_damping: tuple[float, ...] = ()  # modes 1, 2, ...; later modes take `damping`
 
     @classmethod
-    def simple_span(cls, span: float, flexural_stiffness: float, mass: float,
-                    damping: float) -> Bridge:
+    def simple_span(
+        cls, span: float, flexural_stiffness: float, mass: float, damping: float
+    ) -> Bridge:
         """A uniform simply supported single span (the paper's bridges)."""
-        return cls(BeamModel((Span(span, flexural_stiffness, mass),), ("pinned", "roller")),
-                   damping)
+        return cls(
+            BeamModel((Span(span, flexural_stiffness, mass),), ("pinned", "roller")), damping
+        )
 
     @property
     def is_simple_span(self) -> bool:
         """One uniform span, vertically supported at both ends, no added masses."""
         b = self.beam
-        return (len(b.spans) == 1 and all(s in ("pinned", "roller") for s in b.supports)
-                and not b.segments and not b.distributed_masses and not b.point_masses)
+        return (
+            len(b.spans) == 1
+            and all(s in ("pinned", "roller") for s in b.supports)
+            and not b.segments
+            and not b.distributed_masses
+            and not b.point_masses
+        )
 
     def _simple(self) -> Span:
         if not self.is_simple_span:
@@ -157,11 +164,16 @@ def build_bridge(b: BridgeSpec) -> Bridge:
         if g.EI is None and g.E is None and g.I is None:
             ei = spans[k].flexural_stiffness
         else:
-            ei = g.EI if g.EI is not None else (
-                _first(g.E, raw[k].E, b.E) * _first(g.I, raw[k].I, b.I))
+            ei = (
+                g.EI
+                if g.EI is not None
+                else (_first(g.E, raw[k].E, b.E) * _first(g.I, raw[k].I, b.I))
+            )
         segments.append(Segment(g.start, g.end, ei, _first(g.mass, spans[k].mass_per_length)))
-    added = tuple(DistributedMass(a.start, ends[-1] if a.end is None else a.end, a.mass)
-                  for a in b.added_masses)
+    added = tuple(
+        DistributedMass(a.start, ends[-1] if a.end is None else a.end, a.mass)
+        for a in b.added_masses
+    )
     points = tuple(PointMass(p.at, p.mass) for p in b.point_masses)
     beam = BeamModel(spans, tuple(b.support_list()), tuple(segments), added, points)
     return Bridge(beam, b.damping, tuple(b.mode_damping or ()))
@@ -171,24 +183,29 @@ def build_problem(spec: Spec) -> Problem:
     """Turn a validated :class:`Spec` into a :class:`Problem` (SI, choices resolved)."""
     bridge = build_bridge(spec.bridge)
     p = spec.pedestrian
-    harmonics = tuple(
-        Harmonic(h.order or k + 1, h.dlf, h.phase) for k, h in enumerate(p.harmonics)
+    harmonics = tuple(Harmonic(h.order or k + 1, h.dlf, h.phase) for k, h in enumerate(p.harmonics))
+    load = WalkingLoad(
+        p.weight, harmonics, (float(p.step_frequency_range[0]), float(p.step_frequency_range[1]))
     )
-    load = WalkingLoad(p.weight, harmonics, (float(p.step_frequency_range[0]),
-                                             float(p.step_frequency_range[1])))
     a = spec.analysis
     chosen = PRESETS[a.preset] | {
         k: v for k, v in a.model_dump().items() if v is not None and k in PRESETS[a.preset]
     }
     points = a.response_points if isinstance(a.response_points, str) else tuple(a.response_points)
-    options = Options(preset=a.preset, keep_history=a.keep_history,  # type: ignore[arg-type]
-                      load_position=a.load_position, response_points=points,
-                      mdf=MdfOptions(**a.mdf.model_dump()), **chosen)
+    options = Options(
+        preset=a.preset,
+        keep_history=a.keep_history,  # type: ignore[arg-type]
+        load_position=a.load_position,
+        response_points=points,
+        mdf=MdfOptions(**a.mdf.model_dump()),
+        **chosen,
+    )
     speeds = SpeedTable(
         tuple(s.step_frequency for s in p.speed_table),
         tuple(s.speed for s in p.speed_table),
         outside=options.speed_outside_table,
-        source="paper, Table 3 (Murray et al.)" if "speed_table" not in p.model_fields_set
+        source="paper, Table 3 (Murray et al.)"
+        if "speed_table" not in p.model_fields_set
         else "spec",
     )
     return Problem(

@@ -95,21 +95,23 @@ def _check_dict(c: CheckResult) -> dict[str, Any]:
 
 def report_to_dict(report: Report, *, history: bool = False) -> dict[str, Any]:
     """The versioned JSON-able form of ``report`` (schema_version 1)."""
-    return _clean({
-        "schema_version": SCHEMA_VERSION,
-        "footcheck_version": __version__,
-        "status": report.status,
-        "bridges": [
-            {
-                "file": b.file,
-                "name": b.name,
-                "status": b.status,
-                "natural_frequency_hz": b.natural_frequency_hz,
-                "results": [_result_dict(r, history) for r in b.results],
-                "checks": [_check_dict(c) for c in b.checks],
-                "skipped": [dataclasses.asdict(s) for s in b.skipped],
-                "options": dataclasses.asdict(b.options) if b.options else {},
-            }
-            for b in report.bridges
-        ],
-    })
+    return _clean(
+        {
+            "schema_version": SCHEMA_VERSION,
+            "footcheck_version": __version__,
+            "status": report.status,
+            "bridges": [
+                {
+                    "file": b.file,
+                    "name": b.name,
+                    "status": b.status,
+                    "natural_frequency_hz": b.natural_frequency_hz,
+                    "results": [_result_dict(r, history) for r in b.results],
+                    "checks": [_check_dict(c) for c in b.checks],
+                    "skipped": [dataclasses.asdict(s) for s in b.skipped],
+                    "options": dataclasses.asdict(b.options) if b.options else {},
+                }
+                for b in report.bridges
+            ],
+        }
+    )

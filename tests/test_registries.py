@@ -19,7 +19,8 @@ def test_method_names_match_registry():
 
     assert tuple(SOLVERS) == METHOD_NAMES
     assert {n for n, s in SOLVERS.items() if s.load_cases == ("stationary",)} == set(
-        STATIONARY_ONLY)
+        STATIONARY_ONLY
+    )
 
 
 def test_default_methods_are_registered():

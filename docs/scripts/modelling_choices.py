@@ -44,8 +44,13 @@ def main() -> None:
             if case == "stationary" and "speed" in name:
                 continue
             vals = [peak(s, case, var) for s in SPANS]
-            print(f"{name:30s}" + "".join(
-                f"{v:9.4f} ({100 * (v / ref[s] - 1):+5.1f}%)" for v, s in zip(vals, SPANS, strict=True)))
+            print(
+                f"{name:30s}"
+                + "".join(
+                    f"{v:9.4f} ({100 * (v / ref[s] - 1):+5.1f}%)"
+                    for v, s in zip(vals, SPANS, strict=True)
+                )
+            )
 
 
 if __name__ == "__main__":

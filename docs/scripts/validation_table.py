@@ -47,33 +47,49 @@ def main() -> None:
         return getattr(r, attr)
 
     def row(label, ours, paper, fmt="{:.3f}"):
-        cells = [f"{fmt.format(ours[s])} / {fmt.format(paper[s])} ({100 * (ours[s] / paper[s] - 1):+.1f} %)"
-                 for s in SPANS]
+        cells = [
+            f"{fmt.format(ours[s])} / {fmt.format(paper[s])} "
+            f"({100 * (ours[s] / paper[s] - 1):+.1f} %)"
+            for s in SPANS
+        ]
         return f"| {label} | " + " | ".join(cells) + " |"
 
-    out = [HEAD, "## Table 6 — fundamental frequency (Hz), footcheck / paper\n",
-           "| method | " + " | ".join(f"{s} m" for s in SPANS) + " |",
-           "|---" * (len(SPANS) + 1) + "|"]
+    out = [
+        HEAD,
+        "## Table 6 — fundamental frequency (Hz), footcheck / paper\n",
+        "| method | " + " | ".join(f"{s} m" for s in SPANS) + " |",
+        "|---" * (len(SPANS) + 1) + "|",
+    ]
     for method, table in (("mdf", TABLE6_MDF), ("gsdf", TABLE6_GSDF)):
         ours = {s: value(s, method, "stationary", "natural_frequency_hz") for s in SPANS}
         out.append(row(method.upper(), ours, table, "{:.3f}"))
-    out += ["", "## Table 7 — peak mid-span acceleration (m/s²), footcheck / paper\n",
-            "| method, case | " + " | ".join(f"{s} m" for s in SPANS) + " |",
-            "|---" * (len(SPANS) + 1) + "|"]
+    out += [
+        "",
+        "## Table 7 — peak mid-span acceleration (m/s²), footcheck / paper\n",
+        "| method, case | " + " | ".join(f"{s} m" for s in SPANS) + " |",
+        "|---" * (len(SPANS) + 1) + "|",
+    ]
     labels = {"stationary": "V1", "moving": "V2"}
     for (method, case), table in TABLE7.items():
         ours = {s: value(s, method, case) for s in SPANS}
         label = f"{method}, {labels[case]}" if method != "allen-murray" else "Allen–Murray Eq. (3)"
         out.append(row(label, ours, table))
-    out += ["", "## Table 8 — response-spectrum prediction (m/s²), footcheck / paper\n",
-            "| method | " + " | ".join(f"{s} m" for s in SPANS) + " |",
-            "|---" * (len(SPANS) + 1) + "|"]
+    out += [
+        "",
+        "## Table 8 — response-spectrum prediction (m/s²), footcheck / paper\n",
+        "| method | " + " | ".join(f"{s} m" for s in SPANS) + " |",
+        "|---" * (len(SPANS) + 1) + "|",
+    ]
     ours = {s: value(s, "spectrum", "stationary") for s in SPANS}
     out.append(row("spectrum (grid reading)", ours, TABLE8_SPECTRUM))
-    out += ["", "The paper read Table 8 off its Fig. 3; the 15 m and 25 m bridges lie on steep flanks "
-            "(just above 6.6 and 4.4 Hz), where a 0.01 Hz misreading moves the value by ~1.3 %. "
-            "footcheck's spectrum values agree with its own GSDF time histories (Table 7 row) to "
-            "0.2 %; see [method-spectrum.md](method-spectrum.md).", ""]
+    out += [
+        "",
+        "The paper read Table 8 off its Fig. 3; the 15 m and 25 m bridges lie on steep flanks "
+        "(just above 6.6 and 4.4 Hz), where a 0.01 Hz misreading moves the value by ~1.3 %. "
+        "footcheck's spectrum values agree with its own GSDF time histories (Table 7 row) to "
+        "0.2 %; see [method-spectrum.md](method-spectrum.md).",
+        "",
+    ]
     (ROOT / "docs" / "validation.md").write_text("\n".join(out), encoding="utf-8")
 
 

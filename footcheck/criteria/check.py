@@ -44,5 +44,14 @@ def check(criterion: Criterion, value: float, f1: float, governing: str = "") ->
     u = utilisation(value, lim)
     applies = criterion.applies(f1)
     status = (PASS if u <= 1.0 else FAIL) if applies else NOT_REQUIRED
-    return CheckResult(criterion.id, criterion.source, value, lim, u, status, applies,
-                       criterion.screening_text, governing)
+    return CheckResult(
+        criterion.id,
+        criterion.source,
+        value,
+        lim,
+        u,
+        status,
+        applies,
+        criterion.screening_text,
+        governing,
+    )

@@ -53,7 +53,11 @@ class Criterion:
 
     @property
     def source(self) -> str:
-        tail = "" if self.status == "checked" else f" [{self.status}: not checked against the document]"
+        tail = (
+            ""
+            if self.status == "checked"
+            else f" [{self.status}: not checked against the document]"
+        )
         where = f"{self.document}, {self.clause}" if self.clause else self.document
         return where + tail
 
@@ -98,34 +102,120 @@ _HIVOSS_SCREEN = "critical range 1.25-2.3 Hz (2.5-4.6 Hz for the 2nd harmonic)"
 
 def _build() -> dict[str, Criterion]:
     items = [
-        Criterion("en1990", "EN 1990:2002+A1:2005, Annex A2", "A2.4.3.2", "summary",
-                  _const(0.7), "0.7 m/s^2 (vertical)", lambda f: f < 5.0,
-                  "fundamental vertical frequency < 5 Hz"),
-        Criterion("setra:max", _SETRA, "comfort level 'maximum'", "summary",
-                  _const(0.5), "< 0.5 m/s^2", _setra_significant, _SETRA_SCREEN),
-        Criterion("setra:mean", _SETRA, "comfort level 'mean'", "summary",
-                  _const(1.0), "0.5-1.0 m/s^2", _setra_significant, _SETRA_SCREEN),
-        Criterion("setra:min", _SETRA, "comfort level 'minimum'", "summary",
-                  _const(2.5), "1.0-2.5 m/s^2", _setra_significant, _SETRA_SCREEN),
-        Criterion("hivoss:CL1", _HIVOSS, "comfort class CL1 (maximum)", "summary",
-                  _const(0.5), "< 0.5 m/s^2", _hivoss_critical, _HIVOSS_SCREEN),
-        Criterion("hivoss:CL2", _HIVOSS, "comfort class CL2 (medium)", "summary",
-                  _const(1.0), "0.5-1.0 m/s^2", _hivoss_critical, _HIVOSS_SCREEN),
-        Criterion("hivoss:CL3", _HIVOSS, "comfort class CL3 (minimum)", "summary",
-                  _const(2.5), "1.0-2.5 m/s^2", _hivoss_critical, _HIVOSS_SCREEN),
-        Criterion("bd37", "BS 5400-2 Appendix B / BD 37/01", "vertical acceleration limit",
-                  "summary", bd37_limit, "0.5*sqrt(f0) m/s^2", lambda f: f <= 5.0,
-                  "fundamental vertical frequency <= 5 Hz"),
-        Criterion("aisc-dg11:outdoor", "AISC Design Guide 11 (Murray, Allen, Ungar)",
-                  "footbridges, outdoor", "checked", _const(0.05 * G), "5 %g (g = 9.81 m/s^2)"),
-        Criterion("aisc-dg11:indoor", "AISC Design Guide 11 (Murray, Allen, Ungar)",
-                  "footbridges, indoor", "summary", _const(0.015 * G),
-                  "1.5 %g (g = 9.81 m/s^2)"),
-        Criterion("en1995-2", "EN 1995-2:2004 (timber bridges)", "5.7 / Annex B", "summary",
-                  _const(0.7), "0.7 m/s^2 (vertical)", lambda f: f <= 5.0,
-                  "vertical frequency <= 5 Hz"),
-        Criterion("ohbdc", "Ontario Highway Bridge Design Code (1983/1991)",
-                  "pedestrian vibration limit", "summary", ohbdc_limit, "0.25*f0^0.78 m/s^2"),
+        Criterion(
+            "en1990",
+            "EN 1990:2002+A1:2005, Annex A2",
+            "A2.4.3.2",
+            "summary",
+            _const(0.7),
+            "0.7 m/s^2 (vertical)",
+            lambda f: f < 5.0,
+            "fundamental vertical frequency < 5 Hz",
+        ),
+        Criterion(
+            "setra:max",
+            _SETRA,
+            "comfort level 'maximum'",
+            "summary",
+            _const(0.5),
+            "< 0.5 m/s^2",
+            _setra_significant,
+            _SETRA_SCREEN,
+        ),
+        Criterion(
+            "setra:mean",
+            _SETRA,
+            "comfort level 'mean'",
+            "summary",
+            _const(1.0),
+            "0.5-1.0 m/s^2",
+            _setra_significant,
+            _SETRA_SCREEN,
+        ),
+        Criterion(
+            "setra:min",
+            _SETRA,
+            "comfort level 'minimum'",
+            "summary",
+            _const(2.5),
+            "1.0-2.5 m/s^2",
+            _setra_significant,
+            _SETRA_SCREEN,
+        ),
+        Criterion(
+            "hivoss:CL1",
+            _HIVOSS,
+            "comfort class CL1 (maximum)",
+            "summary",
+            _const(0.5),
+            "< 0.5 m/s^2",
+            _hivoss_critical,
+            _HIVOSS_SCREEN,
+        ),
+        Criterion(
+            "hivoss:CL2",
+            _HIVOSS,
+            "comfort class CL2 (medium)",
+            "summary",
+            _const(1.0),
+            "0.5-1.0 m/s^2",
+            _hivoss_critical,
+            _HIVOSS_SCREEN,
+        ),
+        Criterion(
+            "hivoss:CL3",
+            _HIVOSS,
+            "comfort class CL3 (minimum)",
+            "summary",
+            _const(2.5),
+            "1.0-2.5 m/s^2",
+            _hivoss_critical,
+            _HIVOSS_SCREEN,
+        ),
+        Criterion(
+            "bd37",
+            "BS 5400-2 Appendix B / BD 37/01",
+            "vertical acceleration limit",
+            "summary",
+            bd37_limit,
+            "0.5*sqrt(f0) m/s^2",
+            lambda f: f <= 5.0,
+            "fundamental vertical frequency <= 5 Hz",
+        ),
+        Criterion(
+            "aisc-dg11:outdoor",
+            "AISC Design Guide 11 (Murray, Allen, Ungar)",
+            "footbridges, outdoor",
+            "checked",
+            _const(0.05 * G),
+            "5 %g (g = 9.81 m/s^2)",
+        ),
+        Criterion(
+            "aisc-dg11:indoor",
+            "AISC Design Guide 11 (Murray, Allen, Ungar)",
+            "footbridges, indoor",
+            "summary",
+            _const(0.015 * G),
+            "1.5 %g (g = 9.81 m/s^2)",
+        ),
+        Criterion(
+            "en1995-2",
+            "EN 1995-2:2004 (timber bridges)",
+            "5.7 / Annex B",
+            "summary",
+            _const(0.7),
+            "0.7 m/s^2 (vertical)",
+            lambda f: f <= 5.0,
+            "vertical frequency <= 5 Hz",
+        ),
+        Criterion(
+            "ohbdc",
+            "Ontario Highway Bridge Design Code (1983/1991)",
+            "pedestrian vibration limit",
+            "summary",
+            ohbdc_limit,
+            "0.25*f0^0.78 m/s^2",
+        ),
     ]
     return {c.id: c for c in items}
 
@@ -136,5 +226,6 @@ CRITERIA: dict[str, Criterion] = _build()
 
 def user_limit(name: str, limit: float, source: str = "") -> Criterion:
     """A criterion with a constant user-given limit (m/s^2)."""
-    return Criterion(name, source or "user-given limit", "", "checked", _const(limit),
-                     f"{limit:g} m/s^2")
+    return Criterion(
+        name, source or "user-given limit", "", "checked", _const(limit), f"{limit:g} m/s^2"
+    )

@@ -6,7 +6,8 @@ Equation of motion (per unit generalised mass ``m``)::
 
 Closed form used by the ``exact`` integrator: ``x = x_p + x_h`` with the steady state
 
-    x_p(t) = Re sum_j A_j H(W_j) exp(i (W_j t + theta_j)),  H(W) = 1 / (m (omega^2 - W^2 + 2 i zeta omega W))
+    x_p(t) = Re sum_j A_j H(W_j) exp(i (W_j t + theta_j)),
+    H(W) = 1 / (m (omega^2 - W^2 + 2 i zeta omega W))
 
 and the damped free vibration ``x_h = exp(-zeta omega t) (C1 cos(omega_d t) + C2 sin(omega_d t))``
 that cancels ``x_p`` and ``x_p'`` at ``t = 0`` (or meets a given initial state). The
@@ -37,7 +38,8 @@ class HarmonicForce:
     def __call__(self, t: np.ndarray) -> np.ndarray:
         t = np.asarray(t, dtype=float)
         return np.sum(
-            self.amplitude[:, None] * np.cos(np.multiply.outer(self.omega, t) + self.phase[:, None]),
+            self.amplitude[:, None]
+            * np.cos(np.multiply.outer(self.omega, t) + self.phase[:, None]),
             axis=0,
         ).reshape(t.shape)
 
@@ -57,7 +59,7 @@ class HarmonicForce:
 
 @dataclass(frozen=True)
 class Oscillator:
-    """Damped linear oscillator: generalised mass (kg), circular frequency (rad/s), damping ratio."""
+    """Damped linear oscillator: generalised mass (kg), circular frequency (rad/s), damping."""
 
     mass: float
     omega: float
@@ -144,8 +146,12 @@ def peak_abs(fun, t: np.ndarray, *, n_refine: int = 4) -> tuple[float, float]:
         return peak, when
     for k in inner[np.argsort(y[inner])[::-1][:n_refine]]:
         a, b = t[k - 1], t[k + 1]
-        r = minimize_scalar(lambda s: -abs(float(fun(np.array([s]))[0])), bounds=(a, b),
-                            method="bounded", options={"xatol": 1e-9 * max(1.0, b)})
+        r = minimize_scalar(
+            lambda s: -abs(float(fun(np.array([s]))[0])),
+            bounds=(a, b),
+            method="bounded",
+            options={"xatol": 1e-9 * max(1.0, b)},
+        )
         if -r.fun > peak:
             peak, when = float(-r.fun), float(r.x)
     return peak, when
@@ -173,10 +179,14 @@ def newmark(
     for i in range(n - 1):
         p = force[i + 1] + a1 * x[i] + a2 * v[i] + a3 * a[i]
         x[i + 1] = p / khat
-        v[i + 1] = (gamma / (beta * dt)) * (x[i + 1] - x[i]) + (1.0 - gamma / beta) * v[i] + dt * (
-            1.0 - gamma / (2.0 * beta)
-        ) * a[i]
-        a[i + 1] = (x[i + 1] - x[i]) / (beta * dt**2) - v[i] / (beta * dt) - (
-            1.0 / (2.0 * beta) - 1.0
-        ) * a[i]
+        v[i + 1] = (
+            (gamma / (beta * dt)) * (x[i + 1] - x[i])
+            + (1.0 - gamma / beta) * v[i]
+            + dt * (1.0 - gamma / (2.0 * beta)) * a[i]
+        )
+        a[i + 1] = (
+            (x[i + 1] - x[i]) / (beta * dt**2)
+            - v[i] / (beta * dt)
+            - (1.0 / (2.0 * beta) - 1.0) * a[i]
+        )
     return x, v, a

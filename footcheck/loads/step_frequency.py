@@ -94,8 +94,9 @@ def maximise_over_range(
         a, b = max(lo, grid[k] - step), min(hi, grid[k] + step)
         if b - a <= xtol:
             continue
-        r = minimize_scalar(lambda f: -response(f), bounds=(a, b), method="bounded",
-                            options={"xatol": xtol})
+        r = minimize_scalar(
+            lambda f: -response(f), bounds=(a, b), method="bounded", options={"xatol": xtol}
+        )
         if -r.fun > best_v:
             best_f, best_v = float(r.x), float(-r.fun)
     return best_f, best_v

@@ -16,7 +16,11 @@ STATUS_STYLE = {"pass": "bold green", "fail": "bold red", "not-required": "dim"}
 
 
 def _results_table(b: BridgeReport) -> Table:
-    t = Table(title="Peak vertical acceleration (mid-span, or the response points)", title_justify="left", expand=False)
+    t = Table(
+        title="Peak vertical acceleration (mid-span, or the response points)",
+        title_justify="left",
+        expand=False,
+    )
     t.add_column("method")
     t.add_column("load case")
     t.add_column("f_s (Hz)", justify="right")
@@ -35,13 +39,20 @@ def _results_table(b: BridgeReport) -> Table:
         if "elements" in d:
             bits.append(f"{d['elements']} elements, {d['modes']} mode(s), start-up {d['startup']}")
         if "newmark_peak_m_s2" in d:
-            bits.append(f"Newmark check {d['newmark_peak_m_s2']:.4f} m/s² "
-                        f"({100 * d['newmark_difference']:+.2f} %)")
+            bits.append(
+                f"Newmark check {d['newmark_peak_m_s2']:.4f} m/s² "
+                f"({100 * d['newmark_difference']:+.2f} %)"
+            )
         if "step_frequency_rule" in d:
             bits.append(f"f_s rule {d['step_frequency_rule']}")
-        t.add_row(r.method, CASE_LABEL.get(r.load_case, r.load_case),
-                  f"{r.step_frequency_hz:.3f}", str(r.harmonic), f"{r.peak_acceleration:.3f}",
-                  Text("; ".join(bits)))
+        t.add_row(
+            r.method,
+            CASE_LABEL.get(r.load_case, r.load_case),
+            f"{r.step_frequency_hz:.3f}",
+            str(r.harmonic),
+            f"{r.peak_acceleration:.3f}",
+            Text("; ".join(bits)),
+        )
     return t
 
 
@@ -55,14 +66,24 @@ def _checks_table(b: BridgeReport) -> Table:
     t.add_column("source", overflow="fold")
     for c in b.checks:
         src = c.source + ("" if c.applies else f" (check needed only when {c.screening})")
-        t.add_row(c.criterion, f"{c.limit:.3f}", f"{c.value:.3f}", f"{c.utilisation:.2f}",
-                  Text(c.status.upper(), style=STATUS_STYLE[c.status]), Text(src))
+        t.add_row(
+            c.criterion,
+            f"{c.limit:.3f}",
+            f"{c.value:.3f}",
+            f"{c.utilisation:.2f}",
+            Text(c.status.upper(), style=STATUS_STYLE[c.status]),
+            Text(src),
+        )
     return t
 
 
 def _bridge(b: BridgeReport) -> Panel:
-    head = Text.assemble(("f₁ = ", ""), (f"{b.natural_frequency_hz:.3f} Hz", "bold"),
-                         ("    verdict: ", ""), (b.status.upper(), STATUS_STYLE[b.status]))
+    head = Text.assemble(
+        ("f₁ = ", ""),
+        (f"{b.natural_frequency_hz:.3f} Hz", "bold"),
+        ("    verdict: ", ""),
+        (b.status.upper(), STATUS_STYLE[b.status]),
+    )
     parts: list = [head]
     with_modes = [r for r in b.results if r.details.get("mode_frequencies_hz")]
     fe = max(with_modes, key=lambda r: len(r.details["mode_frequencies_hz"]), default=None)
@@ -71,8 +92,12 @@ def _bridge(b: BridgeReport) -> Panel:
         parts.append(Text(f"FE natural frequencies kept ({fe.method}): {freqs} Hz"))
     parts.append(_results_table(b))
     if b.skipped:
-        parts.append(Text("\n".join(f"not run: {s.method} {s.load_case} ({s.reason})"
-                                    for s in b.skipped), style="dim"))
+        parts.append(
+            Text(
+                "\n".join(f"not run: {s.method} {s.load_case} ({s.reason})" for s in b.skipped),
+                style="dim",
+            )
+        )
     if b.checks:
         parts.append(_checks_table(b))
     notes = sorted({a for r in b.results for a in r.assumptions})
@@ -85,11 +110,19 @@ def _bridge(b: BridgeReport) -> Panel:
 def render_text(report: Report, *, width: int = 120, color: bool = False, **_: object) -> str:
     """The report as rich tables, rendered to a string (ANSI colours when ``color``)."""
     buf = io.StringIO()
-    con = Console(file=buf, width=width, force_terminal=color, color_system="auto" if color else None,
-                  highlight=False)
+    con = Console(
+        file=buf,
+        width=width,
+        force_terminal=color,
+        color_system="auto" if color else None,
+        highlight=False,
+    )
     for b in report.bridges:
         con.print(_bridge(b))
     style = STATUS_STYLE[report.status]
-    con.print(Text.assemble("overall: ", (report.status.upper(), style),
-                            f"  ({len(report.bridges)} bridge(s))"))
+    con.print(
+        Text.assemble(
+            "overall: ", (report.status.upper(), style), f"  ({len(report.bridges)} bridge(s))"
+        )
+    )
     return buf.getvalue()

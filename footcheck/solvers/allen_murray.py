@@ -33,9 +33,14 @@ class AllenMurraySolver:
         b = problem.bridge
         f1, m_bar, _ = first_mode_gsdf(problem)
         mass = b.total_mass if b.is_simple_span else 2.0 * m_bar
-        mass_note = () if b.is_simple_span else (
-            "M = 2 x modal mass of the FE first mode at the walker (equals m L for a simple "
-            "span)",)
+        mass_note = (
+            ()
+            if b.is_simple_span
+            else (
+                "M = 2 x modal mass of the FE first mode at the walker (equals m L for a simple "
+                "span)",
+            )
+        )
         choice = resonant_step_frequency(f1, problem.load)
         p_i = problem.load.amplitude(choice.harmonic)
         a = allen_murray_acceleration(p_i, mass, b.damping_of_mode(1))
@@ -46,12 +51,18 @@ class AllenMurraySolver:
             step_frequency_hz=choice.step_frequency,
             harmonic=choice.harmonic.order,
             peak_acceleration=a,
-            details={"force_amplitude_n": p_i, "total_mass_kg": mass,
-                     "harmonic_range_contains_f1": choice.in_range},
+            details={
+                "force_amplitude_n": p_i,
+                "total_mass_kg": mass,
+                "harmonic_range_contains_f1": choice.in_range,
+            },
             assumptions=("resonant harmonic only, steady state, stationary walker (paper, Eq. 3)",)
             + mass_note
-            + (() if choice.in_range else
-               (f"no harmonic range contains f1 = {f1:.2f} Hz: nearest used",)),
+            + (
+                ()
+                if choice.in_range
+                else (f"no harmonic range contains f1 = {f1:.2f} Hz: nearest used",)
+            ),
         )
 
 

@@ -82,9 +82,16 @@ class GsdfSolver:
         if not problem.bridge.is_simple_span:
             from footcheck.solvers.mdf import fe_solve
 
-            return fe_solve(problem, load_case, name=self.name, n_modes=1, assumptions=(
-                "GSDF from the FE first mode (modal mass and shape), not the sin shape",
-                "first mode only; walker starts on a bridge at rest"))
+            return fe_solve(
+                problem,
+                load_case,
+                name=self.name,
+                n_modes=1,
+                assumptions=(
+                    "GSDF from the FE first mode (modal mass and shape), not the sin shape",
+                    "first mode only; walker starts on a bridge at rest",
+                ),
+            )
         osc = gsdf_oscillator(problem)
         f1 = osc.omega / (2 * math.pi)
         opts = problem.options
@@ -95,10 +102,13 @@ class GsdfSolver:
         rule = opts.step_frequency
         fs = choose_step_frequency(rule, f1, problem.load, lambda f: run(f)[0])
         peak, when, t, a, details = run(fs, keep=opts.keep_history)
-        details |= {"step_frequency_rule": rule if isinstance(rule, str) else "fixed",
-                    "generalised_mass_kg": osc.mass,
-                    "natural_frequency_formula_hz": natural_frequency_ss(
-                        problem.bridge.span, problem.bridge.flexural_stiffness, problem.bridge.mass)}
+        details |= {
+            "step_frequency_rule": rule if isinstance(rule, str) else "fixed",
+            "generalised_mass_kg": osc.mass,
+            "natural_frequency_formula_hz": natural_frequency_ss(
+                problem.bridge.span, problem.bridge.flexural_stiffness, problem.bridge.mass
+            ),
+        }
         return MethodResult(
             method=self.name,
             load_case=load_case,
@@ -110,8 +120,10 @@ class GsdfSolver:
             time=t,
             acceleration=a,
             details=details,
-            assumptions=("sin(pi x/L) shape; first mode only (paper, Table 5)",
-                         "walker starts on a bridge at rest")
+            assumptions=(
+                "sin(pi x/L) shape; first mode only (paper, Table 5)",
+                "walker starts on a bridge at rest",
+            )
             + step_frequency_notes(fs, problem),
         )
 
@@ -143,9 +155,12 @@ class GsdfSolver:
             ts = opts.time_step
             dt = 1.0 / (NEWMARK_STEPS_PER_PERIOD * f_fast) if ts == "auto" else float(ts)
             if dt > 1.0 / (10.0 * f_fast):
-                raise ModelError(f"time step {dt:g} s is too coarse: the fastest component "
-                                 f"({f_fast:.3g} Hz) needs at most {1 / (10 * f_fast):.3g} s "
-                                 "(10 steps per period)", "analysis.time_step")
+                raise ModelError(
+                    f"time step {dt:g} s is too coarse: the fastest component "
+                    f"({f_fast:.3g} Hz) needs at most {1 / (10 * f_fast):.3g} s "
+                    "(10 steps per period)",
+                    "analysis.time_step",
+                )
             check_samples(duration / dt, "analysis.time_step")
             t = np.arange(0.0, duration + dt / 2, dt)
             _, _, a = newmark(osc, force(t), dt)

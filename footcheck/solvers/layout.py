@@ -55,8 +55,11 @@ class Stations:
 def stations(problem: Problem) -> Stations:
     """Walker position and response points from the options (``auto`` = the defaults)."""
     beam, opts = problem.bridge.beam, problem.options
-    pts = (default_response_points(beam) if opts.response_points == "auto"
-           else tuple(opts.response_points))
+    pts = (
+        default_response_points(beam)
+        if opts.response_points == "auto"
+        else tuple(opts.response_points)
+    )
     if opts.load_position != "auto":
         return Stations(float(opts.load_position), pts, "given")
     phi = np.abs(first_modes(beam).shape_at(np.array(pts))[:, 0])
@@ -75,8 +78,11 @@ def first_mode_gsdf(problem: Problem) -> tuple[float, float, str]:
 
     b = problem.bridge
     if b.is_simple_span:
-        return (natural_frequency_ss(b.span, b.flexural_stiffness, b.mass), b.mass * b.span / 2,
-                "m_bar = m L / 2 (paper, Table 5)")
+        return (
+            natural_frequency_ss(b.span, b.flexural_stiffness, b.mass),
+            b.mass * b.span / 2,
+            "m_bar = m L / 2 (paper, Table 5)",
+        )
     basis = first_modes(b.beam, 64)
     g = modal_gsdf(basis, stations(problem).position)
     return float(basis.frequencies[0]), g.mass, "m_bar = modal mass of the FE first mode"

@@ -29,4 +29,6 @@ def get_solver(name: str) -> Solver:
     try:
         return SOLVERS[name]
     except KeyError:
-        raise UnknownMethod(f"unknown method {name!r}; valid methods: {', '.join(SOLVERS)}") from None
+        raise UnknownMethod(
+            f"unknown method {name!r}; valid methods: {', '.join(SOLVERS)}"
+        ) from None

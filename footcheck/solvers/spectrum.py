@@ -47,22 +47,32 @@ class SpectrumSolver:
         if rule not in ("worst", "resonant"):  # the spec refuses this combination
             raise ValueError(f"step-frequency rule {rule!r} does not apply to a spectrum")
         freqs = grid_bracket(f1) if o.spectrum_reading == "grid" else np.array([f1])
-        duration = o.stationary_duration if o.stationary_duration == "auto" else float(
-            o.stationary_duration)
-        spec = pseudo_force_spectrum(freqs, [zeta], load=problem.load, rule=rule,
-                                     duration=duration)
+        duration = (
+            o.stationary_duration
+            if o.stationary_duration == "auto"
+            else float(o.stationary_duration)
+        )
+        spec = pseudo_force_spectrum(freqs, [zeta], load=problem.load, rule=rule, duration=duration)
         force = spec.at(f1, zeta) if freqs.size > 1 else float(spec.pseudo_force[0, 0])
         k = int(np.argmin(np.abs(freqs - f1)))
-        notes = ["stationary walker; F(f, zeta) independent of the mass (paper, Section 2.5)",
-                 mass_note]
+        notes = [
+            "stationary walker; F(f, zeta) independent of the mass (paper, Section 2.5)",
+            mass_note,
+        ]
         return MethodResult(
-            method=self.name, load_case=load_case, natural_frequency_hz=f1,
+            method=self.name,
+            load_case=load_case,
+            natural_frequency_hz=f1,
             step_frequency_hz=float(spec.step_frequency[0, k]),
             harmonic=int(spec.harmonic[0, k]),
             peak_acceleration=force / m_bar,
-            details={"pseudo_force_n": force, "generalised_mass_kg": m_bar,
-                     "spectrum_reading": o.spectrum_reading,
-                     "spectrum_frequencies_hz": [float(f) for f in freqs],
-                     "step_frequency_rule": rule, "step_tolerance_hz": spec.step_tolerance},
+            details={
+                "pseudo_force_n": force,
+                "generalised_mass_kg": m_bar,
+                "spectrum_reading": o.spectrum_reading,
+                "spectrum_frequencies_hz": [float(f) for f in freqs],
+                "step_frequency_rule": rule,
+                "step_tolerance_hz": spec.step_tolerance,
+            },
             assumptions=tuple(notes),
         )

@@ -66,14 +66,20 @@ def _build(node, path: Path, marks: dict, dup: list, key_mark=None):
             key = _scalar(k_node) if isinstance(k_node, yaml.ScalarNode) else None
             kpos = _pos(k_node.start_mark)
             if not isinstance(key, str):
-                got = (repr(k_node.value) if isinstance(k_node, yaml.ScalarNode)
-                       else "a list" if isinstance(k_node, yaml.SequenceNode) else "a mapping")
+                got = (
+                    repr(k_node.value)
+                    if isinstance(k_node, yaml.ScalarNode)
+                    else "a list"
+                    if isinstance(k_node, yaml.SequenceNode)
+                    else "a mapping"
+                )
                 dup.append((path, kpos, f"keys must be strings, got {got}"))
                 continue
             if key in out:
                 first = marks[path + (key,)].key
-                dup.append((path + (key,), kpos, f"duplicate key {key!r} (first given on line "
-                                                 f"{first[0]})"))
+                dup.append(
+                    (path + (key,), kpos, f"duplicate key {key!r} (first given on line {first[0]})")
+                )
             out[key] = _build(v_node, path + (key,), marks, dup, kpos)
         return out
     if isinstance(node, yaml.SequenceNode):
@@ -147,10 +153,24 @@ def _message(err: dict, path: Path, exists: bool) -> str:
     msg = err["msg"]
     for prefix in ("Value error, ", "Assertion failed, "):
         if msg.startswith(prefix):
-            msg = msg[len(prefix):]
-    if kind in ("float_parsing", "float_type", "int_parsing", "int_type", "string_type",
-                "literal_error", "list_type", "tuple_type", "dict_type", "model_type",
-                "bool_type", "bool_parsing", "too_short", "too_long", "int_from_float"):
+            msg = msg[len(prefix) :]
+    if kind in (
+        "float_parsing",
+        "float_type",
+        "int_parsing",
+        "int_type",
+        "string_type",
+        "literal_error",
+        "list_type",
+        "tuple_type",
+        "dict_type",
+        "model_type",
+        "bool_type",
+        "bool_parsing",
+        "too_short",
+        "too_long",
+        "int_from_float",
+    ):
         msg += f" (got {err.get('input')!r})"
     return msg
 
@@ -237,8 +257,15 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
     problems = [Problem(filename, *pos, _dotted(p), msg) for p, pos, msg in dup]
     if not isinstance(data, dict):
         line, col = marks[()].value
-        problems.append(Problem(filename, line, col, "",
-                                f"expected a mapping at the top level, got {type(data).__name__}"))
+        problems.append(
+            Problem(
+                filename,
+                line,
+                col,
+                "",
+                f"expected a mapping at the top level, got {type(data).__name__}",
+            )
+        )
         raise SpecError(problems)
     try:
         spec = Spec.model_validate(data)
@@ -246,9 +273,12 @@ def load_spec(text: str, filename: str = "<spec>") -> Spec:
         errors = [(err, *_resolve(err["loc"], data)) for err in exc.errors()]
         # A misspelt key ("mas") also makes its field ("mass") missing: one problem, one
         # line -- the unknown-key line, which suggests the field.
-        suggested = {path[:-1] + (near,) for err, path, _ in errors
-                     if err["type"] == "extra_forbidden" and path
-                     for near in _near_keys(path)}
+        suggested = {
+            path[:-1] + (near,)
+            for err, path, _ in errors
+            if err["type"] == "extra_forbidden" and path
+            for near in _near_keys(path)
+        }
         for err, path, exists in errors:
             if err["type"] == "missing" and not exists and path in suggested:
                 continue

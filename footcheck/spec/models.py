@@ -148,15 +148,18 @@ class BridgeSpec(_Section):
     span: Length | None = Field(None, description="single span length L (or give spans)")
     spans: list[Length | SpanSpec] | None = Field(None, min_length=1)
     supports: list[Support] | None = Field(
-        None, description="one per span end; default pinned then rollers")
+        None, description="one per span end; default pinned then rollers"
+    )
     segments: list[SegmentSpec] = Field(default_factory=list)
     added_masses: list[AddedMassSpec] = Field(default_factory=list)
     point_masses: list[PointMassSpec] = Field(default_factory=list)
     damping: DampingRatio = Field(description="damping ratio of every mode, e.g. 1 %")
     mode_damping: list[DampingRatio] | None = Field(
-        None, min_length=1, max_length=100,
-        description="damping ratio per mode from mode 1 (every method); later modes take "
-                    "`damping`")
+        None,
+        min_length=1,
+        max_length=100,
+        description="damping ratio per mode from mode 1 (every method); later modes take `damping`",
+    )
 
     @model_validator(mode="after")
     def _layout(self) -> BridgeSpec:
@@ -172,26 +175,34 @@ class BridgeSpec(_Section):
         if self.supports is not None:
             n = len(spans) + 1
             if len(self.supports) != n:
-                raise ValueError(f"{len(spans)} span(s) need {n} supports (one at each span end), "
-                                 f"got {len(self.supports)}")
+                raise ValueError(
+                    f"{len(spans)} span(s) need {n} supports (one at each span end), "
+                    f"got {len(self.supports)}"
+                )
             if any(sup == "free" for sup in self.supports[1:-1]):
                 raise ValueError("a 'free' end can only be the first or last support")
             vertical = sum(sup != "free" for sup in self.supports)
             if "fixed" not in self.supports and vertical < 2:
-                raise ValueError(f"supports {self.supports} form a mechanism: give a 'fixed' "
-                                 "support or at least two 'pinned'/'roller' supports")
+                raise ValueError(
+                    f"supports {self.supports} form a mechanism: give a 'fixed' "
+                    "support or at least two 'pinned'/'roller' supports"
+                )
         total = sum(sp.length for sp in spans)
         for g in self.segments:
             if not g.start < g.end <= total * (1 + 1e-12):
-                raise ValueError(f"segment [{g.start:g}, {g.end:g}] m must lie within the bridge "
-                                 f"(0 to {total:g} m) with start < end")
+                raise ValueError(
+                    f"segment [{g.start:g}, {g.end:g}] m must lie within the bridge "
+                    f"(0 to {total:g} m) with start < end"
+                )
         for a in self.added_masses:
             end = total if a.end is None else a.end
             if not a.start < end <= total * (1 + 1e-12):
                 raise ValueError(f"added mass [{a.start:g}, {end:g}] m must lie within the bridge")
         for pm in self.point_masses:
             if pm.at > total * (1 + 1e-12):
-                raise ValueError(f"point mass at {pm.at:g} m lies beyond the bridge end {total:g} m")
+                raise ValueError(
+                    f"point mass at {pm.at:g} m lies beyond the bridge end {total:g} m"
+                )
         return self
 
     def span_list(self) -> list[SpanSpec]:
@@ -206,13 +217,16 @@ class BridgeSpec(_Section):
 
 def _phase(v: float) -> float:
     if abs(v) > 2 * math.pi + 1e-9:
-        raise ValueError(f"phase {v:g} rad exceeds 2 pi; give degrees with their unit, "
-                         "e.g. '90 deg'")
+        raise ValueError(
+            f"phase {v:g} rad exceeds 2 pi; give degrees with their unit, e.g. '90 deg'"
+        )
     return v
 
 
 class HarmonicSpec(Strict):
-    order: int | None = Field(None, ge=1, le=10, description="harmonic number i (default: position)")
+    order: int | None = Field(
+        None, ge=1, le=10, description="harmonic number i (default: position)"
+    )
     dlf: Dlf
     phase: Annotated[Angle, AfterValidator(lambda v: _phase(v))] = 0.0
 
@@ -224,13 +238,20 @@ class SpeedPoint(Strict):
 
 def _default_harmonics() -> list[HarmonicSpec]:
     h = math.pi / 2
-    return [HarmonicSpec(dlf=0.5, phase=0.0), HarmonicSpec(dlf=0.2, phase=h),
-            HarmonicSpec(dlf=0.1, phase=h), HarmonicSpec(dlf=0.05, phase=h)]
+    return [
+        HarmonicSpec(dlf=0.5, phase=0.0),
+        HarmonicSpec(dlf=0.2, phase=h),
+        HarmonicSpec(dlf=0.1, phase=h),
+        HarmonicSpec(dlf=0.05, phase=h),
+    ]
 
 
 def _default_speeds() -> list[SpeedPoint]:
-    return [SpeedPoint(step_frequency=1.7, speed=1.1), SpeedPoint(step_frequency=2.0, speed=1.5),
-            SpeedPoint(step_frequency=2.3, speed=2.2)]
+    return [
+        SpeedPoint(step_frequency=1.7, speed=1.1),
+        SpeedPoint(step_frequency=2.0, speed=1.5),
+        SpeedPoint(step_frequency=2.3, speed=2.2),
+    ]
 
 
 class PedestrianSpec(Strict):
@@ -259,8 +280,10 @@ class PedestrianSpec(Strict):
         table = SpeedTable(tuple(fs), tuple(p.speed for p in self.speed_table))
         for f in (lo, hi):
             if table(f) <= 0:
-                raise ValueError(f"speed_table extrapolates to a speed of {table(f):.3g} m/s at "
-                                 f"{f:g} Hz, inside step_frequency_range: give more points")
+                raise ValueError(
+                    f"speed_table extrapolates to a speed of {table(f):.3g} m/s at "
+                    f"{f:g} Hz, inside step_frequency_range: give more points"
+                )
         return self
 
 
@@ -280,20 +303,23 @@ class MdfSpec(Strict):
     tolerance: Annotated[float, _quantity(u.RATIO), Pos] = 1e-3
     start_elements: int = Field(4, ge=1, le=256, description="elements per span, first mesh")
     max_elements: int = Field(256, ge=2, le=4096)
-    search_elements: int = Field(16, ge=2, le=256,
-                                 description="elements per span for the worst f_s search")
+    search_elements: int = Field(
+        16, ge=2, le=256, description="elements per span for the worst f_s search"
+    )
     cutoff_frequency: Annotated[
         str | float, _choice_or_quantity(("auto",), u.FREQUENCY, "15 Hz"), Pos_or_rule
     ] = "auto"
     cross_check: Literal["none", "newmark"] = Field(
-        "none", description="also integrate the full FE system with Newmark and report both")
+        "none", description="also integrate the full FE system with Newmark and report both"
+    )
     cross_check_time_step: Duration = 1e-3
 
     @model_validator(mode="after")
     def _mesh_range(self) -> MdfSpec:
         if self.start_elements > self.max_elements:
-            raise ValueError(f"start_elements ({self.start_elements}) exceeds max_elements "
-                             f"({self.max_elements})")
+            raise ValueError(
+                f"start_elements ({self.start_elements}) exceeds max_elements ({self.max_elements})"
+            )
         return self
 
 
@@ -305,35 +331,47 @@ class AnalysisSpec(Strict):
     """
 
     preset: Literal["paper"] = "paper"
-    step_frequency: Annotated[
-        str | float, _choice_or_quantity(("resonant", "worst"), u.FREQUENCY, "1.9 Hz"), Pos_or_rule
-    ] | None = None
-    stationary_duration: Annotated[
-        str | float, _choice_or_quantity(("auto",), u.TIME, "40 s"), Pos_or_rule
-    ] | None = None
+    step_frequency: (
+        Annotated[
+            str | float,
+            _choice_or_quantity(("resonant", "worst"), u.FREQUENCY, "1.9 Hz"),
+            Pos_or_rule,
+        ]
+        | None
+    ) = None
+    stationary_duration: (
+        Annotated[str | float, _choice_or_quantity(("auto",), u.TIME, "40 s"), Pos_or_rule] | None
+    ) = None
     speed_outside_table: Literal["extrapolate", "clamp"] | None = None
     integrator: Literal["exact", "newmark"] | None = None
-    time_step: Annotated[
-        str | float, _choice_or_quantity(("auto",), u.TIME, "0.001 s"), Pos_or_rule
-    ] | None = None
+    time_step: (
+        Annotated[str | float, _choice_or_quantity(("auto",), u.TIME, "0.001 s"), Pos_or_rule]
+        | None
+    ) = None
     spectrum_reading: Literal["grid", "exact"] | None = None
     keep_history: bool = True
     load_position: Annotated[
         str | float, _choice_or_quantity(("auto",), u.LENGTH, "15 m"), Pos_or_rule
     ] = "auto"
-    response_points: Literal["auto"] | list[
-        Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]] = "auto"
+    response_points: (
+        Literal["auto"] | list[Annotated[float, _quantity(u.LENGTH), AfterValidator(_nonneg)]]
+    ) = "auto"
     mdf: MdfSpec = Field(default_factory=MdfSpec)
 
     @model_validator(mode="after")
     def _consistent(self) -> AnalysisSpec:
         if isinstance(self.time_step, float) and self.integrator != "newmark":
-            raise ValueError("@analysis.time_step: a time step applies to integrator: newmark "
-                             "only (the exact integrator needs none)")
+            raise ValueError(
+                "@analysis.time_step: a time step applies to integrator: newmark "
+                "only (the exact integrator needs none)"
+            )
         if isinstance(self.stationary_duration, float) and not (
-                1.0 <= self.stationary_duration <= 3600.0):
-            raise ValueError("@analysis.stationary_duration: must lie between 1 s and 3600 s, "
-                             f"got {self.stationary_duration:g} s")
+            1.0 <= self.stationary_duration <= 3600.0
+        ):
+            raise ValueError(
+                "@analysis.stationary_duration: must lie between 1 s and 3600 s, "
+                f"got {self.stationary_duration:g} s"
+            )
         return self
 
 
@@ -354,8 +392,7 @@ def _known_method(name: str) -> str:
 
         near = difflib.get_close_matches(name, list(METHOD_NAMES), n=1)
         hint = f"did you mean {near[0]!r}? " if near else ""
-        raise ValueError(
-            f"unknown method {name!r}; {hint}valid methods: {', '.join(METHOD_NAMES)}")
+        raise ValueError(f"unknown method {name!r}; {hint}valid methods: {', '.join(METHOD_NAMES)}")
     return name
 
 
@@ -374,7 +411,8 @@ def _choice_or_quantity(choices: tuple[str, ...], dim: u.Dimension, example: str
         except u.UnitError:
             opts = ", ".join(repr(c) for c in choices)
             raise ValueError(
-                f"expected {opts} or a {dim.name} such as {example!r}, got {v!r}") from None
+                f"expected {opts} or a {dim.name} such as {example!r}, got {v!r}"
+            ) from None
 
     return BeforeValidator(convert)
 
@@ -420,34 +458,43 @@ class Spec(Strict):
     name: str = Field(min_length=1)
     bridge: BridgeSpec
     pedestrian: PedestrianSpec = Field(default_factory=PedestrianSpec)
-    load_cases: list[LoadCase] = Field(default_factory=lambda: ["stationary", "moving"],
-                                       min_length=1)
-    methods: Annotated[list[Annotated[str, AfterValidator(_known_method)]],
-                       AfterValidator(_unique)] = Field(
-        default_factory=_default_methods, min_length=1)
+    load_cases: list[LoadCase] = Field(
+        default_factory=lambda: ["stationary", "moving"], min_length=1
+    )
+    methods: Annotated[
+        list[Annotated[str, AfterValidator(_known_method)]], AfterValidator(_unique)
+    ] = Field(default_factory=_default_methods, min_length=1)
     analysis: AnalysisSpec = Field(default_factory=AnalysisSpec)
     criteria: Annotated[list[CriterionRef], AfterValidator(_unique_criteria)] = Field(
-        default_factory=lambda: ["en1990"], min_length=1)
+        default_factory=lambda: ["en1990"], min_length=1
+    )
 
     @model_validator(mode="after")
     def _stations_on_bridge(self) -> Spec:
         total = sum(sp.length for sp in self.bridge.span_list())
         a = self.analysis
         if isinstance(a.load_position, float) and a.load_position > total * (1 + 1e-12):
-            raise ValueError(f"@analysis.load_position: {a.load_position:g} m lies beyond the "
-                             f"bridge end {total:g} m")
+            raise ValueError(
+                f"@analysis.load_position: {a.load_position:g} m lies beyond the "
+                f"bridge end {total:g} m"
+            )
         if not isinstance(a.response_points, str):
             beyond = [x for x in a.response_points if x > total * (1 + 1e-12)]
             if beyond:
-                raise ValueError(f"@analysis.response_points: {beyond} m lie beyond the bridge "
-                                 f"end {total:g} m")
+                raise ValueError(
+                    f"@analysis.response_points: {beyond} m lie beyond the bridge end {total:g} m"
+                )
         if "spectrum" in self.methods and isinstance(a.step_frequency, float):
-            raise ValueError("@analysis.step_frequency: a fixed step frequency has no meaning "
-                             "for method 'spectrum' (a curve over all bridge frequencies); "
-                             "use 'worst' or 'resonant', or drop 'spectrum' from methods")
+            raise ValueError(
+                "@analysis.step_frequency: a fixed step frequency has no meaning "
+                "for method 'spectrum' (a curve over all bridge frequencies); "
+                "use 'worst' or 'resonant', or drop 'spectrum' from methods"
+            )
         from footcheck.solvers.names import STATIONARY_ONLY
 
         if "stationary" not in self.load_cases and set(self.methods) <= set(STATIONARY_ONLY):
-            raise ValueError(f"@load_cases: {', '.join(self.methods)} treat only the stationary "
-                             "case; add 'stationary' to load_cases or a method for 'moving'")
+            raise ValueError(
+                f"@load_cases: {', '.join(self.methods)} treat only the stationary "
+                "case; add 'stationary' to load_cases or a method for 'moving'"
+            )
         return self

@@ -300,8 +300,9 @@ def solve_grid(
     def solve(part: np.ndarray):
         rows = np.arange(part.size)
         if rule == "worst":
-            fs, peak, _ = worst_step_frequency(search(part), freq[part], load,
-                                               step_tolerance=step_tolerance)
+            fs, peak, _ = worst_step_frequency(
+                search(part), freq[part], load, step_tolerance=step_tolerance
+            )
             fs, peak, c = parabolic_polish(final(part), fs, peak, load, 2.0 * step_tolerance)
             return fs, peak, _governing(c, load)
         choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
@@ -372,16 +373,29 @@ def pseudo_force_spectrum(
     workers = workers or min(2, max(1, n_pts // 200))
 
     def final(part: np.ndarray) -> Evaluator:
-        return stationary_evaluator(omega[part], zeta[part], dur[part], load,
-                                    samples_per_cycle=samples_per_cycle, tail_tol=tail_tol)
+        return stationary_evaluator(
+            omega[part],
+            zeta[part],
+            dur[part],
+            load,
+            samples_per_cycle=samples_per_cycle,
+            tail_tol=tail_tol,
+        )
 
     def search(part: np.ndarray) -> Evaluator:
-        return stationary_evaluator(omega[part], zeta[part], dur[part], load,
-                                    samples_per_cycle=search_samples_per_cycle,
-                                    tail_tol=tail_tol, n_polish=1)
+        return stationary_evaluator(
+            omega[part],
+            zeta[part],
+            dur[part],
+            load,
+            samples_per_cycle=search_samples_per_cycle,
+            tail_tol=tail_tol,
+            n_polish=1,
+        )
 
-    fs_all, peak_all, harm_all = solve_grid(freq, load, rule, step_tolerance, workers,
-                                            final, search)
+    fs_all, peak_all, harm_all = solve_grid(
+        freq, load, rule, step_tolerance, workers, final, search
+    )
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,

@@ -150,15 +150,24 @@ def moving_pseudo_force_spectrum(
     workers = workers or min(2, max(1, n_pts // 200))
 
     def final(part: np.ndarray) -> Evaluator:
-        return moving_evaluator(omega[part], zeta[part], span, load, speed,
-                                samples_per_cycle=samples_per_cycle)
+        return moving_evaluator(
+            omega[part], zeta[part], span, load, speed, samples_per_cycle=samples_per_cycle
+        )
 
     def search(part: np.ndarray) -> Evaluator:
-        return moving_evaluator(omega[part], zeta[part], span, load, speed,
-                                samples_per_cycle=search_samples_per_cycle, n_polish=1)
+        return moving_evaluator(
+            omega[part],
+            zeta[part],
+            span,
+            load,
+            speed,
+            samples_per_cycle=search_samples_per_cycle,
+            n_polish=1,
+        )
 
-    fs_all, peak_all, harm_all = solve_grid(freq, load, rule, step_tolerance, workers,
-                                            final, search)
+    fs_all, peak_all, harm_all = solve_grid(
+        freq, load, rule, step_tolerance, workers, final, search
+    )
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,

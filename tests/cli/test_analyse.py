@@ -40,6 +40,7 @@ def validator() -> jsonschema.protocols.Validator:
 
 # -- exit 0 / 1 -------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("case", GOOD_CASES, ids=[c.stem for c in GOOD_CASES])
 def test_passing_spec_exits_0(cli, case: Path) -> None:
     r = cli("analyse", case)
@@ -65,13 +66,17 @@ def test_one_failing_bridge_fails_the_run(cli) -> None:
 
 # -- exit 2: usage ----------------------------------------------------------------------
 
-@pytest.mark.parametrize(("args", "message"), [
-    (["analyse", "--format", "xml", str(PASS_FILE)], "Invalid value for '--format'"),
-    (["analyse"], "Missing argument"),
-    (["analyse", "--bogus", str(PASS_FILE)], "No such option"),
-    (["analyse", "--width", "wide", str(PASS_FILE)], "Invalid value for '--width'"),
-    (["analyse-all", str(PASS_FILE)], "No such command"),
-])
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["analyse", "--format", "xml", str(PASS_FILE)], "Invalid value for '--format'"),
+        (["analyse"], "Missing argument"),
+        (["analyse", "--bogus", str(PASS_FILE)], "No such option"),
+        (["analyse", "--width", "wide", str(PASS_FILE)], "Invalid value for '--width'"),
+        (["analyse-all", str(PASS_FILE)], "No such command"),
+    ],
+)
 def test_usage_error_exits_2(cli, args: list[str], message: str) -> None:
     r = cli(*args)
     assert (r.code, r.out) == (2, "")
@@ -80,6 +85,7 @@ def test_usage_error_exits_2(cli, args: list[str], message: str) -> None:
 
 
 # -- exit 3: internal error ---------------------------------------------------------------
+
 
 def _boom(*_args, **_kwargs):
     raise RuntimeError("boom")
@@ -112,8 +118,10 @@ def test_internal_error_while_loading_exits_3(cli, monkeypatch) -> None:
 
 # -- --format json ------------------------------------------------------------------------
 
-@pytest.mark.parametrize("case", [*GOOD_CASES, *FAIL_CASES], ids=[c.stem for c in
-                                                                   [*GOOD_CASES, *FAIL_CASES]])
+
+@pytest.mark.parametrize(
+    "case", [*GOOD_CASES, *FAIL_CASES], ids=[c.stem for c in [*GOOD_CASES, *FAIL_CASES]]
+)
 def test_json_report_matches_the_schema(cli, validator, case: Path) -> None:
     r = cli("analyse", "--format", "json", case)
     assert r.err == ""
@@ -136,8 +144,13 @@ def test_json_report_of_a_paper_bridge_with_history(cli, validator) -> None:
     (bridge,) = report["bridges"]
     assert bridge["name"] == "Paper footbridge, 30 m span"
     assert {(x["method"], x["load_case"]) for x in bridge["results"]} == {
-        ("gsdf", "stationary"), ("gsdf", "moving"), ("mdf", "stationary"), ("mdf", "moving"),
-        ("spectrum", "stationary"), ("allen-murray", "stationary")}
+        ("gsdf", "stationary"),
+        ("gsdf", "moving"),
+        ("mdf", "stationary"),
+        ("mdf", "moving"),
+        ("spectrum", "stationary"),
+        ("allen-murray", "stationary"),
+    }
     assert [c["criterion"] for c in bridge["checks"]] == ["en1990", "setra:max", "hivoss:CL1"]
     assert all("history" in x for x in bridge["results"] if x["method"] == "gsdf")
     for c in bridge["checks"]:
@@ -151,12 +164,15 @@ def test_the_not_required_status_is_reported(cli) -> None:
     assert (check["criterion"], check["status"]) == ("en1990", "not-required")
 
 
-@pytest.mark.parametrize("bad", [
-    {"schema_version": 2, "status": "pass", "bridges": []},
-    {"schema_version": 1, "status": "ok", "bridges": []},
-    {"schema_version": 1, "status": "pass"},
-    {"schema_version": 1, "status": "pass", "bridges": [{"file": "a.yaml", "name": "a"}]},
-])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"schema_version": 2, "status": "pass", "bridges": []},
+        {"schema_version": 1, "status": "ok", "bridges": []},
+        {"schema_version": 1, "status": "pass"},
+        {"schema_version": 1, "status": "pass", "bridges": [{"file": "a.yaml", "name": "a"}]},
+    ],
+)
 def test_the_schema_rejects_what_is_not_a_v1_report(validator, bad: dict) -> None:
     with pytest.raises(jsonschema.ValidationError):
         validator.validate(bad)
@@ -173,6 +189,7 @@ def test_the_schema_ships_with_the_package() -> None:
 
 
 # -- --output -----------------------------------------------------------------------------
+
 
 def test_output_writes_the_report_to_the_file(cli, validator, tmp_path: Path) -> None:
     out = tmp_path / "report.json"
@@ -222,15 +239,22 @@ def test_output_is_atomic_when_the_move_fails(cli, monkeypatch, tmp_path: Path) 
     monkeypatch.setattr(footcheck.cli.os, "replace", refuse)
     r = cli("analyse", "--format", "json", "--output", out, PASS_FILE)
     assert (r.code, r.out) == (3, "")
-    assert r.err_lines == ["footcheck: internal error: OSError: disk full "
-                           "(rerun with --debug for a traceback)"]
+    assert r.err_lines == [
+        "footcheck: internal error: OSError: disk full (rerun with --debug for a traceback)"
+    ]
     assert out.read_text(encoding="utf-8") == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["report.json"]
 
 
 # -- --version ----------------------------------------------------------------------------
 
+
 def test_python_m_footcheck_version() -> None:
-    r = subprocess.run([sys.executable, "-m", "footcheck", "--version"], capture_output=True,
-                       text=True, timeout=60, env={**os.environ, "NO_COLOR": "1"})
+    r = subprocess.run(
+        [sys.executable, "-m", "footcheck", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env={**os.environ, "NO_COLOR": "1"},
+    )
     assert (r.returncode, r.stdout, r.stderr) == (0, f"footcheck {footcheck.__version__}\n", "")

@@ -42,8 +42,7 @@ def expectations(path: Path) -> list[Expected]:
         m = EXPECT.match(text)
         if m:
             p = m["path"]
-            out.append(Expected(int(m["line"]), int(m["col"]), "" if p == "-" else p,
-                                m["message"]))
+            out.append(Expected(int(m["line"]), int(m["col"]), "" if p == "-" else p, m["message"]))
     return out
 
 
@@ -70,7 +69,7 @@ def test_bad_input(cli, case: Path) -> None:
         assert m, f"not FILE:LINE:COL: error: ...: {got!r}"
         assert m["file"] == str(case)
         assert got.startswith(exp.prefix(str(case))), f"{got!r} !~ {exp}"
-        assert exp.message in got[len(exp.prefix(str(case))):], f"{got!r} !~ {exp.message!r}"
+        assert exp.message in got[len(exp.prefix(str(case))) :], f"{got!r} !~ {exp.message!r}"
 
 
 def test_json_format_prints_nothing_on_stdout_either(cli) -> None:
@@ -115,8 +114,7 @@ def test_one_bad_file_among_good_ones_stops_everything(cli, fmt: str) -> None:
 
 def test_with_output_the_report_file_is_not_created(cli, tmp_path: Path) -> None:
     out = tmp_path / "out.json"
-    r = cli("analyse", "--format", "json", "--output", out,
-                  GOOD_FILE, BAD / "damping-zero.yaml")
+    r = cli("analyse", "--format", "json", "--output", out, GOOD_FILE, BAD / "damping-zero.yaml")
     assert (r.code, r.out) == (2, "")
     assert len(r.err_lines) == 1
     assert list(tmp_path.iterdir()) == []

@@ -9,13 +9,21 @@ from footcheck.criteria.limits import CRITERIA, bd37_limit, ohbdc_limit, user_li
 
 # (id, f1, limit m/s^2, check required?) — comfort-limits.md rows
 CASES = [
-    ("en1990", 3.0, 0.7, True), ("en1990", 5.5, 0.7, False),
-    ("setra:max", 2.0, 0.5, True), ("setra:mean", 4.0, 1.0, True), ("setra:min", 6.0, 2.5, False),
-    ("hivoss:CL1", 2.0, 0.5, True), ("hivoss:CL2", 2.4, 1.0, False),
+    ("en1990", 3.0, 0.7, True),
+    ("en1990", 5.5, 0.7, False),
+    ("setra:max", 2.0, 0.5, True),
+    ("setra:mean", 4.0, 1.0, True),
+    ("setra:min", 6.0, 2.5, False),
+    ("hivoss:CL1", 2.0, 0.5, True),
+    ("hivoss:CL2", 2.4, 1.0, False),
     ("hivoss:CL3", 4.0, 2.5, True),
-    ("bd37", 4.0, 1.0, True), ("bd37", 5.0, 0.5 * math.sqrt(5), True), ("bd37", 5.1, None, False),
-    ("aisc-dg11:outdoor", 3.0, 0.05 * 9.81, True), ("aisc-dg11:indoor", 3.0, 0.015 * 9.81, True),
-    ("en1995-2", 4.9, 0.7, True), ("ohbdc", 2.0, 0.25 * 2**0.78, True),
+    ("bd37", 4.0, 1.0, True),
+    ("bd37", 5.0, 0.5 * math.sqrt(5), True),
+    ("bd37", 5.1, None, False),
+    ("aisc-dg11:outdoor", 3.0, 0.05 * 9.81, True),
+    ("aisc-dg11:indoor", 3.0, 0.015 * 9.81, True),
+    ("en1995-2", 4.9, 0.7, True),
+    ("ohbdc", 2.0, 0.25 * 2**0.78, True),
 ]
 
 

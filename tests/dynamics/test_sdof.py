@@ -46,7 +46,9 @@ def test_initial_state_is_honoured():
     x, v, _ = resp.state(t)
     zw, wd = OSC.zeta * OSC.omega, OSC.omega_d
     s = 0.3
-    expect = math.exp(-zw * s) * (1e-3 * math.cos(wd * s) + (-2e-3 + zw * 1e-3) / wd * math.sin(wd * s))
+    expect = math.exp(-zw * s) * (
+        1e-3 * math.cos(wd * s) + (-2e-3 + zw * 1e-3) / wd * math.sin(wd * s)
+    )
     assert x[0] == pytest.approx(1e-3) and v[0] == pytest.approx(-2e-3)
     assert x[1] == pytest.approx(expect, rel=1e-12)
 
@@ -59,8 +61,9 @@ def test_sine_modulation_identity():
 
 def test_newmark_converges_to_exact_second_order():
     # Average-acceleration Newmark is second-order: halving dt divides the error by ~4.
-    force = HarmonicForce(np.array([350.0, 140.0]), np.array([OSC.omega / 2, OSC.omega]),
-                          np.array([0.0, math.pi / 2]))
+    force = HarmonicForce(
+        np.array([350.0, 140.0]), np.array([OSC.omega / 2, OSC.omega]), np.array([0.0, math.pi / 2])
+    )
     t_end = 10.0
     exact = ClosedFormResponse(OSC, force)
     errs = []

@@ -15,8 +15,16 @@ BRIDGE = Bridge.simple_span(30.0, 2.05e11 * 0.02524986, 1103.0, 0.01)
 
 def problem(load=None, **choices) -> Problem:
     opts = Options(preset="paper", **(PRESETS["paper"] | choices))
-    return Problem("t", BRIDGE, load or murray_table2(), murray_table3(opts.speed_outside_table),
-                   opts, ("stationary", "moving"), ("gsdf",), ())
+    return Problem(
+        "t",
+        BRIDGE,
+        load or murray_table2(),
+        murray_table3(opts.speed_outside_table),
+        opts,
+        ("stationary", "moving"),
+        ("gsdf",),
+        (),
+    )
 
 
 def test_generalised_properties_give_ss_frequency():
@@ -32,8 +40,9 @@ def test_single_resonant_harmonic_reaches_alpha_p_over_2_zeta_m():
     f1 = math.pi / (2 * 30**2) * math.sqrt(BRIDGE.flexural_stiffness / 1103)
     load = WalkingLoad(700.0, (Harmonic(2, 0.2, math.pi / 2),), (1.6, 2.2))
     dur = 20 / (0.01 * 2 * math.pi * f1)
-    r = GsdfSolver().solve(problem(load, step_frequency=f1 / 2, stationary_duration=dur),
-                           "stationary")
+    r = GsdfSolver().solve(
+        problem(load, step_frequency=f1 / 2, stationary_duration=dur), "stationary"
+    )
     assert r.peak_acceleration == pytest.approx(0.2 * 700 / (2 * 0.01 * 1103 * 15), rel=1e-4)
 
 
@@ -43,7 +52,9 @@ def test_newmark_and_exact_agree_as_step_shrinks(case):
     exact = GsdfSolver().solve(problem(step_frequency=fs), case).peak_acceleration
     errs = []
     for dt in (4e-3, 2e-3, 1e-3):
-        nm = GsdfSolver().solve(problem(step_frequency=fs, integrator="newmark", time_step=dt), case)
+        nm = GsdfSolver().solve(
+            problem(step_frequency=fs, integrator="newmark", time_step=dt), case
+        )
         errs.append(abs(nm.peak_acceleration / exact - 1))
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 2e-3

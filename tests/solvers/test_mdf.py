@@ -20,8 +20,16 @@ EI, M = 2.05e11 * 0.02524986, 1103.0  # paper's 30 m section (Table 4)
 
 def problem(bridge: Bridge, **choices) -> Problem:
     opts = Options(preset="paper", **(PRESETS["paper"] | choices))
-    return Problem("t", bridge, murray_table2(), murray_table3(), opts,
-                   ("stationary", "moving"), ("gsdf", "mdf"), ())
+    return Problem(
+        "t",
+        bridge,
+        murray_table2(),
+        murray_table3(),
+        opts,
+        ("stationary", "moving"),
+        ("gsdf", "mdf"),
+        (),
+    )
 
 
 @pytest.mark.parametrize("case", ["stationary", "moving"])
@@ -35,8 +43,9 @@ def test_fe_first_mode_gsdf_equals_sin_gsdf_on_simple_span(case):
 
 
 def test_cantilever_stations():
-    beam = BeamModel((Span(6, EI, M), Span(30, EI, M), Span(6, EI, M)),
-                     ("free", "pinned", "roller", "free"))
+    beam = BeamModel(
+        (Span(6, EI, M), Span(30, EI, M), Span(6, EI, M)), ("free", "pinned", "roller", "free")
+    )
     assert default_response_points(beam) == (0.0, 21.0, 42.0)
     st = stations(problem(Bridge(beam, 0.01)))
     assert st.position == 21.0  # mode 1 of this layout has its antinode at mid-span
@@ -50,8 +59,9 @@ def test_two_span_walker_goes_to_a_span_middle():
 def test_point_mass_lowers_frequency_as_rayleigh_estimate():
     # Rayleigh, sin shape: f^2 ~ K_bar / (m L/2 + M_p) -> f / f0 = sqrt(1 / (1 + 2 M_p / (m L)))
     mp = 0.1 * M * 30
-    b = Bridge(BeamModel((Span(30, EI, M),), ("pinned", "roller"), point_masses=(PointMass(15, mp),)),
-               0.01)
+    b = Bridge(
+        BeamModel((Span(30, EI, M),), ("pinned", "roller"), point_masses=(PointMass(15, mp),)), 0.01
+    )
     r = GsdfSolver().solve(problem(b, step_frequency=1.8), "stationary")
     f0 = math.pi / (2 * 30**2) * math.sqrt(EI / M)
     assert r.natural_frequency_hz == pytest.approx(f0 / math.sqrt(1.2), rel=5e-3)
@@ -63,8 +73,14 @@ def test_examples_run_every_method(path):
     spec = load_spec(path.read_text(), str(path))
     rep = analyse(build_problem(spec), str(path))
     got = {(r.method, r.load_case) for r in rep.results}
-    assert got == {("gsdf", "stationary"), ("gsdf", "moving"), ("mdf", "stationary"),
-                   ("mdf", "moving"), ("spectrum", "stationary"), ("allen-murray", "stationary")}
+    assert got == {
+        ("gsdf", "stationary"),
+        ("gsdf", "moving"),
+        ("mdf", "stationary"),
+        ("mdf", "moving"),
+        ("spectrum", "stationary"),
+        ("allen-murray", "stationary"),
+    }
     for r in rep.results:
         assert r.peak_acceleration > 0 and r.assumptions
     mdf = [r for r in rep.results if r.method == "mdf"]

@@ -12,8 +12,9 @@ EI, M = 2.05e11 * 0.02524986, 1103.0  # paper's 30 m bridge, Table 4
 
 def problem(bridge, **choices) -> Problem:
     opts = Options(preset="paper", **(PRESETS["paper"] | choices))
-    return Problem("t", bridge, murray_table2(), murray_table3(), opts, ("stationary",),
-                   ("spectrum",), ())
+    return Problem(
+        "t", bridge, murray_table2(), murray_table3(), opts, ("stationary",), ("spectrum",), ()
+    )
 
 
 def test_grid_bracket():
@@ -35,10 +36,12 @@ def test_exact_reading_equals_gsdf_time_history(span):
 def test_pseudo_force_is_mass_independent():
     # Eq. (4): same f1 and zeta, twice the mass (and twice EI) -> same F, half the acceleration
     light = SpectrumSolver().solve(problem(Bridge.simple_span(30, EI, M, 0.01)), "stationary")
-    heavy = SpectrumSolver().solve(problem(Bridge.simple_span(30, 2 * EI, 2 * M, 0.01)),
-                                   "stationary")
-    assert heavy.details["pseudo_force_n"] == pytest.approx(light.details["pseudo_force_n"],
-                                                            rel=1e-9)
+    heavy = SpectrumSolver().solve(
+        problem(Bridge.simple_span(30, 2 * EI, 2 * M, 0.01)), "stationary"
+    )
+    assert heavy.details["pseudo_force_n"] == pytest.approx(
+        light.details["pseudo_force_n"], rel=1e-9
+    )
     assert heavy.peak_acceleration == pytest.approx(light.peak_acceleration / 2, rel=1e-9)
 
 

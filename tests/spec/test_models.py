@@ -32,10 +32,12 @@ def test_single_span_shorthand_defaults():
 
 
 def test_continuous_spans_with_overrides():
-    s = spec("  spans: [20 m, {length: 30 m, mass: 1.2 t/m}]\n  E: 205 GPa\n  I: 0.02 m^4\n"
-             "  mass: 1 t/m\n  damping: 1 %\n  supports: [pinned, roller, roller]\n"
-             "  point_masses: [{at: 35 m, mass: 500 kg}]\n"
-             "  added_masses: [{name: surfacing, mass: 0.1 t/m}]")
+    s = spec(
+        "  spans: [20 m, {length: 30 m, mass: 1.2 t/m}]\n  E: 205 GPa\n  I: 0.02 m^4\n"
+        "  mass: 1 t/m\n  damping: 1 %\n  supports: [pinned, roller, roller]\n"
+        "  point_masses: [{at: 35 m, mass: 500 kg}]\n"
+        "  added_masses: [{name: surfacing, mass: 0.1 t/m}]"
+    )
     b = build_problem(s).bridge
     assert not b.is_simple_span
     assert [sp.length for sp in b.beam.spans] == [20, 30]
@@ -46,18 +48,39 @@ def test_continuous_spans_with_overrides():
 @pytest.mark.parametrize(
     ("bridge", "where", "text"),
     [
-        ("  span: 30 m\n  spans: [30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01",
-         "t.yaml:2:1: error: bridge:", "one of them"),
-        ("  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
-         "  supports: [pinned, roller]", "bridge:", "need 3 supports"),
-        ("  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
-         "  supports: [free, free, fixed]", "bridge:", "first or last"),
-        ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [roller, free]",
-         "bridge:", "mechanism"),
-        ("  span: 30 m\n  E: 205 GPa\n  mass: 1000\n  damping: 0.01", "bridge:", "stiffness missing"),
+        (
+            "  span: 30 m\n  spans: [30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01",
+            "t.yaml:2:1: error: bridge:",
+            "one of them",
+        ),
+        (
+            "  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
+            "  supports: [pinned, roller]",
+            "bridge:",
+            "need 3 supports",
+        ),
+        (
+            "  spans: [20 m, 30 m]\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n"
+            "  supports: [free, free, fixed]",
+            "bridge:",
+            "first or last",
+        ),
+        (
+            "  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [roller, free]",
+            "bridge:",
+            "mechanism",
+        ),
+        (
+            "  span: 30 m\n  E: 205 GPa\n  mass: 1000\n  damping: 0.01",
+            "bridge:",
+            "stiffness missing",
+        ),
         ("  span: 30 m\n  mass: 1000\n  damping: 0.01", "bridge:", "stiffness missing"),
-        ("  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [pinned, hinge]",
-         "t.yaml:7:22: error: bridge.supports.1:", "Input should be"),
+        (
+            "  span: 30 m\n  EI: 5e9\n  mass: 1000\n  damping: 0.01\n  supports: [pinned, hinge]",
+            "t.yaml:7:22: error: bridge.supports.1:",
+            "Input should be",
+        ),
     ],
 )
 def test_layout_errors(bridge, where, text):
