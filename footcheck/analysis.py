@@ -8,6 +8,26 @@ from footcheck.report import BridgeReport, Skipped
 from footcheck.solvers.registry import get_solver
 
 
+def load_inputs(problem: Problem) -> dict:
+    """The load model as used, with its sources, for the report."""
+    load, speeds = problem.load, problem.speeds
+    return {
+        "pedestrian_weight_n": load.weight,
+        "harmonics": [
+            {"order": h.order, "dlf": h.dlf, "phase_rad": h.phase} for h in load.harmonics
+        ],
+        "step_frequency_range_hz": list(load.step_range),
+        "load_source": load.source,
+        "speed_table": {
+            "step_frequency_hz": list(speeds.step_frequency),
+            "speed_m_s": list(speeds.speed),
+            "outside": speeds.outside,
+        },
+        "speed_source": speeds.source,
+        "damping": problem.bridge.damping,
+    }
+
+
 def analyse(problem: Problem, file: str = "") -> BridgeReport:
     """Every method x load case of ``problem``, then every criterion against the governing peak.
 
@@ -42,6 +62,7 @@ def analyse(problem: Problem, file: str = "") -> BridgeReport:
         for crit in problem.criteria
     ]
     return BridgeReport(
+        inputs=load_inputs(problem),
         file=file,
         name=problem.name,
         natural_frequency_hz=f1,

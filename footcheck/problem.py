@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from footcheck.criteria.limits import CRITERIA, Criterion, user_limit
 from footcheck.fe.beam import BeamModel, DistributedMass, PointMass, Segment, Span
-from footcheck.loads.walking import Harmonic, SpeedTable, WalkingLoad
+from footcheck.loads.walking import PAPER_TABLE2, PAPER_TABLE3, Harmonic, SpeedTable, WalkingLoad
 from footcheck.spec.models import BridgeSpec, Spec, UserCriterion
 
 #: The modelling choices that reproduce the paper's Tables 7 and 8 (docs/modelling-choices.md).
@@ -184,8 +184,12 @@ def build_problem(spec: Spec) -> Problem:
     bridge = build_bridge(spec.bridge)
     p = spec.pedestrian
     harmonics = tuple(Harmonic(h.order or k + 1, h.dlf, h.phase) for k, h in enumerate(p.harmonics))
+    given = p.model_fields_set
     load = WalkingLoad(
-        p.weight, harmonics, (float(p.step_frequency_range[0]), float(p.step_frequency_range[1]))
+        p.weight,
+        harmonics,
+        (float(p.step_frequency_range[0]), float(p.step_frequency_range[1])),
+        source=PAPER_TABLE2 if not given & {"harmonics", "step_frequency_range"} else "spec",
     )
     a = spec.analysis
     chosen = PRESETS[a.preset] | {
@@ -204,9 +208,7 @@ def build_problem(spec: Spec) -> Problem:
         tuple(s.step_frequency for s in p.speed_table),
         tuple(s.speed for s in p.speed_table),
         outside=options.speed_outside_table,
-        source="paper, Table 3 (Murray et al.)"
-        if "speed_table" not in p.model_fields_set
-        else "spec",
+        source=PAPER_TABLE3 if "speed_table" not in given else "spec",
     )
     return Problem(
         name=spec.name,

@@ -35,6 +35,7 @@ class BridgeReport:
     checks: tuple[CheckResult, ...]
     skipped: tuple[Skipped, ...] = ()
     options: Options | None = None
+    inputs: dict[str, Any] = dataclasses.field(default_factory=dict)
 
     @property
     def status(self) -> str:
@@ -110,6 +111,7 @@ def report_to_dict(report: Report, *, history: bool = False) -> dict[str, Any]:
                     "checks": [_check_dict(c) for c in b.checks],
                     "skipped": [dataclasses.asdict(s) for s in b.skipped],
                     "options": dataclasses.asdict(b.options) if b.options else {},
+                    "inputs": b.inputs,
                 }
                 for b in report.bridges
             ],

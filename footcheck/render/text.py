@@ -85,6 +85,18 @@ def _bridge(b: BridgeReport) -> Panel:
         (b.status.upper(), STATUS_STYLE[b.status]),
     )
     parts: list = [head]
+    if b.inputs:
+        i = b.inputs
+        dlfs = "/".join(f"{h['dlf']:g}" for h in i["harmonics"])
+        lo, hi = i["step_frequency_range_hz"]
+        parts.append(
+            Text(
+                f"walker: P = {i['pedestrian_weight_n']:g} N, DLFs {dlfs}, f_s {lo:g}-{hi:g} Hz "
+                f"({i['load_source']}); speeds ({i['speed_source']}); "
+                f"damping {100 * i['damping']:g} %",
+                style="dim",
+            )
+        )
     with_modes = [r for r in b.results if r.details.get("mode_frequencies_hz")]
     fe = max(with_modes, key=lambda r: len(r.details["mode_frequencies_hz"]), default=None)
     if fe is not None:
