@@ -43,6 +43,13 @@ def _results_table(b: BridgeReport) -> Table:
                 f"Newmark check {d['newmark_peak_m_s2']:.4f} m/s² "
                 f"({100 * d['newmark_difference']:+.2f} %)"
             )
+        if "pseudo_force_n" in d:
+            bits.append(
+                f"F = {d['pseudo_force_n']:.0f} N, m̄ = {d['generalised_mass_kg']:.0f} kg, "
+                f"{d['spectrum_reading']} reading"
+            )
+        if "force_amplitude_n" in d:
+            bits.append(f"P_i = {d['force_amplitude_n']:g} N, M = {d['total_mass_kg']:.0f} kg")
         if "step_frequency_rule" in d:
             bits.append(f"f_s rule {d['step_frequency_rule']}")
         t.add_row(
