@@ -317,6 +317,39 @@ def solve_grid(
     return fs_all, peak_all, harm_all
 
 
+def spectrum_on_grid(
+    f: np.ndarray,
+    z: np.ndarray,
+    freq: np.ndarray,
+    load: WalkingLoad,
+    rule: str,
+    step_tolerance: float,
+    workers: int,
+    final: Callable[[np.ndarray], Evaluator],
+    search: Callable[[np.ndarray], Evaluator],
+    **fields,
+) -> PseudoForceSpectrum:
+    """:func:`solve_grid` on the flattened (damping x frequency) grid, as a result object.
+
+    ``fields`` are the remaining :class:`PseudoForceSpectrum` fields (duration, loading ...).
+    """
+    fs_all, peak_all, harm_all = solve_grid(
+        freq, load, rule, step_tolerance, workers, final, search
+    )
+    shape = (z.size, f.size)
+    return PseudoForceSpectrum(
+        frequencies=f,
+        damping_ratios=z,
+        pseudo_force=peak_all.reshape(shape),
+        step_frequency=fs_all.reshape(shape),
+        harmonic=harm_all.reshape(shape),
+        load=load,
+        rule=rule,
+        step_tolerance=step_tolerance,
+        **fields,
+    )
+
+
 def pseudo_force_spectrum(
     frequencies: Sequence[float] | np.ndarray | None = None,
     damping_ratios: Sequence[float] | np.ndarray = DEFAULT_DAMPING,
@@ -393,18 +426,6 @@ def pseudo_force_spectrum(
             n_polish=1,
         )
 
-    fs_all, peak_all, harm_all = solve_grid(
-        freq, load, rule, step_tolerance, workers, final, search
-    )
-    shape = (z.size, f.size)
-    return PseudoForceSpectrum(
-        frequencies=f,
-        damping_ratios=z,
-        pseudo_force=peak_all.reshape(shape),
-        step_frequency=fs_all.reshape(shape),
-        harmonic=harm_all.reshape(shape),
-        load=load,
-        rule=rule,
-        duration=duration,
-        step_tolerance=step_tolerance,
+    return spectrum_on_grid(
+        f, z, freq, load, rule, step_tolerance, workers, final, search, duration=duration
     )

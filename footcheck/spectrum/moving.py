@@ -34,7 +34,7 @@ from footcheck.spectrum.engine import (
     check_grid,
     check_rule,
     load_arrays,
-    solve_grid,
+    spectrum_on_grid,
 )
 from footcheck.spectrum.kernel import modulated_peak
 from footcheck.spectrum.result import PseudoForceSpectrum, SpectrumError
@@ -165,21 +165,18 @@ def moving_pseudo_force_spectrum(
             n_polish=1,
         )
 
-    fs_all, peak_all, harm_all = solve_grid(
-        freq, load, rule, step_tolerance, workers, final, search
-    )
-    shape = (z.size, f.size)
-    return PseudoForceSpectrum(
-        frequencies=f,
-        damping_ratios=z,
-        pseudo_force=peak_all.reshape(shape),
-        step_frequency=fs_all.reshape(shape),
-        harmonic=harm_all.reshape(shape),
-        load=load,
-        rule=rule,
+    return spectrum_on_grid(
+        f,
+        z,
+        freq,
+        load,
+        rule,
+        step_tolerance,
+        workers,
+        final,
+        search,
         duration="crossing",
         loading="moving",
         span=float(span),
         speed=speed,
-        step_tolerance=step_tolerance,
     )
