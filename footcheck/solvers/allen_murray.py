@@ -32,14 +32,11 @@ class AllenMurraySolver:
     def solve(self, problem: Problem, load_case: str) -> MethodResult:
         b = problem.bridge
         f1, m_bar, _ = first_mode_gsdf(problem)
-        mass = b.total_mass if b.is_simple_span else 2.0 * m_bar
+        mass = 2.0 * m_bar  # = m L for a simple span (m_bar = m L / 2)
         mass_note = (
             ()
             if b.is_simple_span
-            else (
-                "M = 2 x modal mass of the FE first mode at the walker (equals m L for a simple "
-                "span)",
-            )
+            else ("M = 2 x modal mass of the FE first mode at the walker (m L for a simple span)",)
         )
         choice = resonant_step_frequency(f1, problem.load)
         p_i = problem.load.amplitude(choice.harmonic)
