@@ -494,6 +494,26 @@ def _sub_intervals(a: float, b: float, n: int) -> np.ndarray:
     return np.linspace(a, b, n + 1)
 
 
+def _properties_at_points(model: BeamModel, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Vectorised :meth:`BeamModel.properties_at` plus :meth:`BeamModel.added_mass_at` at
+    element mid-points ``x`` (m): ``(E*I, structural + added mass per length)``.
+
+    Span values first, then the segments in reverse order (so the first matching segment
+    wins, as in ``properties_at``), then the distributed added masses summed.
+    """
+    ends = model.span_ends
+    i = np.clip(np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1, 0, len(model.spans) - 1)
+    ei = np.array([s.flexural_stiffness for s in model.spans])[i]
+    mass = np.array([s.mass_per_length for s in model.spans])[i]
+    for g in reversed(model.segments):
+        on = (g.x_start <= x) & (x <= g.x_end)
+        ei[on], mass[on] = g.flexural_stiffness, g.mass_per_length
+    added = np.zeros_like(mass)
+    for d in model.distributed_masses:
+        added += np.where((d.x_start <= x) & (x <= d.x_end), d.mass_per_length, 0.0)
+    return ei, mass + added
+
+
 def mesh_beam(
     model: BeamModel,
     *,
@@ -537,8 +557,7 @@ def mesh_beam(
         nodes.append(_sub_intervals(a, b, n)[1:])
     x = np.concatenate(nodes)
     mid = 0.5 * (x[:-1] + x[1:])
-    props = np.array([model.properties_at(float(c)) for c in mid])
-    added = np.array([model.added_mass_at(float(c)) for c in mid])
+    ei, mass = _properties_at_points(model, mid)
     restrained = []
     for xs, s in zip(ends, model.supports, strict=True):
         i = int(np.argmin(np.abs(x - xs)))
@@ -550,8 +569,8 @@ def mesh_beam(
     return Mesh(
         model=model,
         nodes=x,
-        flexural_stiffness=props[:, 0],
-        mass_per_length=props[:, 1] + added,
+        flexural_stiffness=ei,
+        mass_per_length=mass,
         elements_per_span=elements_per_span,
         restrained=np.array(sorted(restrained), dtype=int),
     )
@@ -594,8 +613,9 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
         raise ValueError(f"mass_matrix {mass_matrix!r} unknown; valid: {list(MASS_MATRICES)}")
     element_mass = element_consistent_mass if mass_matrix == "consistent" else element_lumped_mass
     n_full = 2 * mesh.nodes.size
-    ke = _element_stack(element_stiffness, mesh.flexural_stiffness, mesh.lengths)
-    me = _element_stack(element_mass, mesh.mass_per_length, mesh.lengths)
+    L = mesh.lengths
+    ke = _element_stack(element_stiffness(1.0, 1.0), mesh.flexural_stiffness / L**3, L)
+    me = _element_stack(element_mass(1.0, 1.0), mesh.mass_per_length * L, L)
     dofs = _element_dofs(np.arange(mesh.n_elements))
     rows = [np.repeat(dofs, 4, axis=1).ravel()]
     cols = [np.tile(dofs, (1, 4)).ravel()]
@@ -617,9 +637,13 @@ def assemble(mesh: Mesh, mass_matrix: str = "consistent") -> FeSystem:
     return FeSystem(mesh, k, m, mass_matrix)
 
 
-def _element_stack(element_matrix, values: np.ndarray, lengths: np.ndarray) -> np.ndarray:
-    """Element matrices (n_elements, 4, 4), one call of ``element_matrix`` per distinct
-    ``(property, length)`` pair (meshes have few), so large meshes stay cheap."""
-    pairs, inverse = np.unique(np.stack([values, lengths], axis=1), axis=0, return_inverse=True)
-    mats = np.stack([element_matrix(v, L) for v, L in pairs])
-    return mats[inverse.ravel()]
+def _element_stack(unit: np.ndarray, scale: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Element matrices (n_elements, 4, 4) ``scale_e D(L_e) unit D(L_e)``, vectorised.
+
+    Every element matrix of this module is of that form with ``unit`` its value for unit
+    property and length and ``D(L) = diag(1, L, 1, L)`` (the rotation DOFs carry one
+    power of L): ``K_e = EI/L^3 D K_1 D`` and ``M_e = m L D M_1 D`` (consistent or lumped).
+    """
+    d = np.ones((lengths.size, 4))
+    d[:, 1::2] = lengths[:, None]
+    return (scale[:, None, None] * d[:, :, None] * d[:, None, :]) * unit

@@ -527,6 +527,28 @@ def _walker_speed(step_frequency: float, speed: float | None, table: SpeedTable 
     return v
 
 
+def _harmonic_sum_and_derivative(
+    load: WalkingLoad, step_frequency: float, t: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """``F(t) = sum_i A_i cos(i w t + p_i)`` (N) and ``F'(t)`` (N/s), one complex exponential per
+    sample.
+
+    With ``z = exp(j w t)`` (``w = 2 pi f_s``) every harmonic is a power ``z^i`` of the
+    same phasor (integer orders), so ``F = Re(sum_i A_i e^(j p_i) z^i)`` and
+    ``F' = Re(sum_i j i w A_i e^(j p_i) z^i)``; the powers are built by repeated
+    multiplication (round-off ~1e-16 per factor, no cos/sin per harmonic).
+    """
+    orders = [h.order for h in load.harmonics]
+    amp, omg, phs = load.components(step_frequency)
+    z = np.exp(1j * (2.0 * math.pi * step_frequency) * np.asarray(t, dtype=float))
+    powers = [z]
+    for _ in range(1, max(orders)):
+        powers.append(powers[-1] * z)
+    zi = np.stack([powers[i - 1] for i in orders], axis=1)  # (n_t, n_harmonics)
+    c = amp * np.exp(1j * phs)
+    return (zi @ c).real, (zi @ (1j * omg * c)).real
+
+
 def _walker_force(
     load: WalkingLoad,
     step_frequency: float,
@@ -539,10 +561,11 @@ def _walker_force(
 
     ``r`` is the half-cosine ramp for ``startup="ramp"``, else 1.
     """
-    amp, omg, phs = load.components(step_frequency)
-    arg = np.multiply.outer(t, omg) + phs
-    f = np.cos(arg) @ amp
-    df = -np.sin(arg) @ (amp * omg) if with_derivative else None
+    if with_derivative:
+        f, df = _harmonic_sum_and_derivative(load, step_frequency, t)
+    else:
+        amp, omg, phs = load.components(step_frequency)
+        f, df = np.cos(np.multiply.outer(t, omg) + phs) @ amp, None
     if startup == "ramp":
         r = half_cosine_ramp(t, ramp_time)
         if with_derivative:
