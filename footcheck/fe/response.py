@@ -189,28 +189,41 @@ def default_response_point(model: BeamModel) -> float:
     return float(model.span_ends[i] + 0.5 * lengths[i])
 
 
+def _series_terms(r: float, kmax: int) -> int:
+    """Terms ``J`` of ``sum_j z^j / (j + kmax)!`` for ``|z| <= r < 1``: the first term dropped,
+    ``r^J / (J + kmax)!``, is below 1e-17 (at most 18 terms, enough for every ``r < 1``)."""
+    for n_terms in range(1, 18):
+        if r**n_terms / math.factorial(n_terms + kmax) < 1e-17:
+            return n_terms
+    return 18
+
+
 def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
     """``phi_k(z) = sum_j z^j / (j + k)!`` for k = 1..kmax, shape ``z.shape + (kmax,)``.
 
     The exponential-integrator functions (Hochbruck & Ostermann, Acta Numerica 19, 2010,
     Section 2.1): ``int_0^h exp(lam (h - u)) u^m du = m! h^(m+1) phi_(m+1)(lam h)``.
-    For ``|z| < 1``: Taylor series of ``phi_kmax`` (18 terms, truncation < 1e-16), then
+    For ``|z| < 1``: Taylor series of ``phi_kmax`` (:func:`_series_terms` terms, at most 18,
+    truncation < 1e-17), then
     the downward recurrence ``phi_(k-1) = z phi_k + 1/(k-1)!`` (no cancellation there).
     Otherwise the upward recurrence ``phi_k = (phi_(k-1) - 1/(k-1)!) / z`` from
     ``phi_0 = exp(z)``, stable for ``|z| >= 1``.
     """
     z = np.asarray(z, dtype=complex)
     out = np.empty(z.shape + (kmax,), dtype=complex)
-    small = np.abs(z) < 1.0
+    mag = np.abs(z)
+    small = mag < 1.0
     zs = np.where(small, z, 0.0)
     zl = np.where(small, 1.0, z)
     ser = np.zeros_like(zs)
-    for j in range(17, -1, -1):
+    for j in range(_series_terms(float(np.max(mag, where=small, initial=0.0)), kmax) - 1, -1, -1):
         ser = ser * zs + 1.0 / math.factorial(j + kmax)
     small_phi = [ser]
     for k in range(kmax, 1, -1):
         small_phi.append(zs * small_phi[-1] + 1.0 / math.factorial(k - 1))
     small_phi.reverse()  # phi_1 .. phi_kmax
+    if np.all(small):  # the usual case (steps well below a period): series only
+        return np.stack(small_phi, axis=-1)
     prev = np.exp(zl)
     for k in range(1, kmax + 1):
         prev = (prev - 1.0 / math.factorial(k - 1)) / zl
