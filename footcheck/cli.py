@@ -33,6 +33,8 @@ app = typer.Typer(
 class Format(str, Enum):
     text = "text"
     json = "json"
+    markdown = "markdown"
+    github = "github"
 
 
 def _err(line: str) -> None:

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from footcheck.render.github import render_github
 from footcheck.render.json import render_json
+from footcheck.render.markdown import render_markdown
 from footcheck.render.text import render_text
 from footcheck.report import Report
 
@@ -12,6 +14,8 @@ from footcheck.report import Report
 RENDERERS: dict[str, Callable[..., str]] = {
     "text": render_text,
     "json": render_json,
+    "markdown": render_markdown,
+    "github": render_github,
 }
 
-__all__ = ["RENDERERS", "Report", "render_json", "render_text"]
+__all__ = ["RENDERERS", "Report", "render_github", "render_json", "render_markdown", "render_text"]
