@@ -136,46 +136,17 @@ def _criterion(ref: str | UserCriterion) -> Criterion:
     return CRITERIA[ref]
 
 
-def _first(*values: float | None) -> float:
-    """The first value that is given."""
-    for v in values:
-        if v is not None:
-            return v
-    raise ValueError("a section value is missing (E, I or mass)")
-
-
 def build_bridge(b: BridgeSpec) -> Bridge:
-    """The beam model of a validated bridge spec (span values fall back on the bridge's).
-
-    A segment's missing values come from the span its start lies in, then the bridge.
-    """
-    raw = b.span_list()
-    spans = tuple(Span(s.length, s.stiffness_over(b), s.mass_over(b)) for s in raw)  # type: ignore[arg-type]
-    ends = [0.0]
-    for s in spans:
-        ends.append(ends[-1] + s.length)
-
-    def span_index(x: float) -> int:
-        return max(0, min(len(spans) - 1, sum(e <= x for e in ends[1:-1])))
-
-    segments = []
-    for g in b.segments:
-        k = span_index(g.start)
-        if g.EI is None and g.E is None and g.I is None:
-            ei = spans[k].flexural_stiffness
-        else:
-            ei = (
-                g.EI
-                if g.EI is not None
-                else (_first(g.E, raw[k].E, b.E) * _first(g.I, raw[k].I, b.I))
-            )
-        segments.append(Segment(g.start, g.end, ei, _first(g.mass, spans[k].mass_per_length)))
+    """The beam model of a validated bridge spec (span values fall back on the bridge's,
+    segment values on their span's: :meth:`BridgeSpec.segment_section`)."""
+    spans = tuple(Span(s.length, s.stiffness_over(b), s.mass_over(b)) for s in b.span_list())  # type: ignore[arg-type]
+    total = sum(s.length for s in spans)
+    segments = tuple(Segment(g.start, g.end, *b.segment_section(g)) for g in b.segments)  # type: ignore[arg-type]
     added = tuple(
-        DistributedMass(a.start, ends[-1] if a.end is None else a.end, a.mass)
-        for a in b.added_masses
+        DistributedMass(a.start, total if a.end is None else a.end, a.mass) for a in b.added_masses
     )
     points = tuple(PointMass(p.at, p.mass) for p in b.point_masses)
-    beam = BeamModel(spans, tuple(b.support_list()), tuple(segments), added, points)
+    beam = BeamModel(spans, tuple(b.support_list()), segments, added, points)
     return Bridge(beam, b.damping, tuple(b.mode_damping or ()))
 
 

@@ -188,11 +188,16 @@ class BridgeSpec(_Section):
                     "support or at least two 'pinned'/'roller' supports"
                 )
         total = sum(sp.length for sp in spans)
-        for g in self.segments:
+        for k, g in enumerate(self.segments):
             if not g.start < g.end <= total * (1 + 1e-12):
                 raise ValueError(
                     f"segment [{g.start:g}, {g.end:g}] m must lie within the bridge "
                     f"(0 to {total:g} m) with start < end"
+                )
+            if self.segment_section(g)[0] is None:
+                raise ValueError(
+                    f"@bridge.segments.{k}: its span gives EI only, so the segment needs E and "
+                    "I together (or EI)"
                 )
         for a in self.added_masses:
             end = total if a.end is None else a.end
@@ -209,6 +214,30 @@ class BridgeSpec(_Section):
         """The spans as :class:`SpanSpec` objects (``span:`` shorthand expanded)."""
         raw = [self.span] if self.spans is None else self.spans
         return [sp if isinstance(sp, SpanSpec) else SpanSpec(length=sp) for sp in raw]
+
+    def span_index(self, x: float) -> int:
+        """Index of the span holding ``x`` (m); at an interior support, the span to its right."""
+        lengths = [sp.length for sp in self.span_list()]
+        inner_ends = [sum(lengths[: k + 1]) for k in range(len(lengths) - 1)]
+        return sum(e <= x for e in inner_ends)
+
+    def segment_section(self, g: SegmentSpec) -> tuple[float | None, float]:
+        """E*I and mass of segment ``g``: its own values, else its span's, else the bridge's.
+
+        The span is the one holding the segment's start. E*I is None when it cannot be
+        formed (the segment gives E or I alone where the span has EI only).
+        """
+        sp = self.span_list()[self.span_index(g.start)]
+        if g.EI is not None:
+            ei = g.EI
+        elif g.E is None and g.I is None:
+            ei = sp.stiffness_over(self)
+        else:
+            e = next((v for v in (g.E, sp.E, self.E) if v is not None), None)
+            i = next((v for v in (g.I, sp.I, self.I) if v is not None), None)
+            ei = e * i if e is not None and i is not None else None
+        mass = g.mass if g.mass is not None else sp.mass_over(self)
+        return ei, mass  # type: ignore[return-value]
 
     def support_list(self) -> list[str]:
         n = len(self.span_list())

@@ -86,3 +86,16 @@ def test_continuous_spans_with_overrides():
 def test_layout_errors(bridge, where, text):
     (line,) = errors(bridge)
     assert where in line and text in line
+
+
+def test_segment_takes_missing_values_from_its_span_then_the_bridge():
+    # span 2 overrides mass; the segment in span 2 gives I only: E from the bridge, mass from
+    # span 2 -> EI = 205e9 * 0.03 N m^2, m = 1200 kg/m
+    s = spec(
+        "  spans: [20 m, {length: 30 m, mass: 1.2 t/m}]\n  E: 205 GPa\n  I: 0.02 m^4\n"
+        "  mass: 1 t/m\n  damping: 1 %\n  supports: [pinned, roller, roller]\n"
+        "  segments: [{start: 25 m, end: 35 m, I: 0.03 m^4}]"
+    )
+    (g,) = build_problem(s).bridge.beam.segments
+    assert g.flexural_stiffness == pytest.approx(205e9 * 0.03)
+    assert g.mass_per_length == pytest.approx(1200.0)
