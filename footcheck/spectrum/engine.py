@@ -282,41 +282,6 @@ def _spread(fun, n_pts: int, workers: int):
         return list(zip(parts, ex.map(fun, parts), strict=True))
 
 
-def solve_grid(
-    freq: np.ndarray,
-    load: WalkingLoad,
-    rule: str,
-    step_tolerance: float,
-    workers: int,
-    final: Callable[[np.ndarray], Evaluator],
-    search: Callable[[np.ndarray], Evaluator],
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Step frequency, peak and governing harmonic at every grid point, by ``rule``.
-
-    ``final(part)`` / ``search(part)`` build the accurate and the search evaluators for
-    the points ``part`` of ``freq``; the work is spread over ``workers`` threads.
-    """
-
-    def solve(part: np.ndarray):
-        rows = np.arange(part.size)
-        if rule == "worst":
-            fs, peak, _ = worst_step_frequency(
-                search(part), freq[part], load, step_tolerance=step_tolerance
-            )
-            fs, peak, c = parabolic_polish(final(part), fs, peak, load, 2.0 * step_tolerance)
-            return fs, peak, _governing(c, load)
-        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
-        fs = np.array([ch.step_frequency for ch in choice])
-        peak, _, _ = final(part)(rows, fs)
-        return fs, peak, np.array([ch.harmonic.order for ch in choice])
-
-    n_pts = freq.size
-    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
-    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
-        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
-    return fs_all, peak_all, harm_all
-
-
 def spectrum_on_grid(
     f: np.ndarray,
     z: np.ndarray,
@@ -325,17 +290,39 @@ def spectrum_on_grid(
     rule: str,
     step_tolerance: float,
     workers: int,
-    final: Callable[[np.ndarray], Evaluator],
-    search: Callable[[np.ndarray], Evaluator],
+    evaluator: Callable[[np.ndarray, int, int], Evaluator],
+    samples_per_cycle: int,
+    search_samples_per_cycle: int,
     **fields,
 ) -> PseudoForceSpectrum:
-    """:func:`solve_grid` on the flattened (damping x frequency) grid, as a result object.
+    """Step frequency, peak and governing harmonic at every point of the grid, as a result.
 
+    ``freq`` is the (damping x frequency) grid ``f``, ``z`` flattened;
+    ``evaluator(part, samples_per_cycle, n_polish)`` builds the peak evaluator for the
+    points ``part`` of it: the search for the worst step frequency uses
+    ``search_samples_per_cycle`` and one polished phase, the final values
+    ``samples_per_cycle`` and three. The work is spread over ``workers`` threads;
     ``fields`` are the remaining :class:`PseudoForceSpectrum` fields (duration, loading ...).
     """
-    fs_all, peak_all, harm_all = solve_grid(
-        freq, load, rule, step_tolerance, workers, final, search
-    )
+
+    def solve(part: np.ndarray):
+        final = evaluator(part, samples_per_cycle, 3)
+        if rule == "worst":
+            search = evaluator(part, search_samples_per_cycle, 1)
+            fs, peak, _ = worst_step_frequency(
+                search, freq[part], load, step_tolerance=step_tolerance
+            )
+            fs, peak, c = parabolic_polish(final, fs, peak, load, 2.0 * step_tolerance)
+            return fs, peak, _governing(c, load)
+        choice = [resonant_step_frequency(float(x), load) for x in freq[part]]
+        fs = np.array([ch.step_frequency for ch in choice])
+        peak, _, _ = final(np.arange(part.size), fs)
+        return fs, peak, np.array([ch.harmonic.order for ch in choice])
+
+    n_pts = freq.size
+    fs_all, peak_all, harm_all = np.empty(n_pts), np.empty(n_pts), np.empty(n_pts, dtype=int)
+    for part, (fs, peak, harm) in _spread(solve, n_pts, workers):
+        fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,
@@ -405,27 +392,27 @@ def pseudo_force_spectrum(
     n_pts = freq.size
     workers = workers or min(2, max(1, n_pts // 200))
 
-    def final(part: np.ndarray) -> Evaluator:
+    def evaluator(part: np.ndarray, samples: int, n_polish: int) -> Evaluator:
         return stationary_evaluator(
             omega[part],
             zeta[part],
             dur[part],
             load,
-            samples_per_cycle=samples_per_cycle,
+            samples_per_cycle=samples,
             tail_tol=tail_tol,
-        )
-
-    def search(part: np.ndarray) -> Evaluator:
-        return stationary_evaluator(
-            omega[part],
-            zeta[part],
-            dur[part],
-            load,
-            samples_per_cycle=search_samples_per_cycle,
-            tail_tol=tail_tol,
-            n_polish=1,
+            n_polish=n_polish,
         )
 
     return spectrum_on_grid(
-        f, z, freq, load, rule, step_tolerance, workers, final, search, duration=duration
+        f,
+        z,
+        freq,
+        load,
+        rule,
+        step_tolerance,
+        workers,
+        evaluator,
+        samples_per_cycle,
+        search_samples_per_cycle,
+        duration=duration,
     )

@@ -149,20 +149,15 @@ def moving_pseudo_force_spectrum(
     n_pts = freq.size
     workers = workers or min(2, max(1, n_pts // 200))
 
-    def final(part: np.ndarray) -> Evaluator:
-        return moving_evaluator(
-            omega[part], zeta[part], span, load, speed, samples_per_cycle=samples_per_cycle
-        )
-
-    def search(part: np.ndarray) -> Evaluator:
+    def evaluator(part: np.ndarray, samples: int, n_polish: int) -> Evaluator:
         return moving_evaluator(
             omega[part],
             zeta[part],
             span,
             load,
             speed,
-            samples_per_cycle=search_samples_per_cycle,
-            n_polish=1,
+            samples_per_cycle=samples,
+            n_polish=n_polish,
         )
 
     return spectrum_on_grid(
@@ -173,8 +168,9 @@ def moving_pseudo_force_spectrum(
         rule,
         step_tolerance,
         workers,
-        final,
-        search,
+        evaluator,
+        samples_per_cycle,
+        search_samples_per_cycle,
         duration="crossing",
         loading="moving",
         span=float(span),
