@@ -12,8 +12,8 @@ Closed form used by the ``exact`` integrator: ``x = x_p + x_h`` with the steady 
 and the damped free vibration ``x_h = exp(-zeta omega t) (C1 cos(omega_d t) + C2 sin(omega_d t))``
 that cancels ``x_p`` and ``x_p'`` at ``t = 0`` (or meets a given initial state). The
 formula is exact for every ``t``; the only approximation in a peak is where it is
-sampled, which :func:`peak_abs` removes by refining each candidate maximum with a
-bounded scalar search on the closed form. Valid for 0 < zeta < 1.
+sampled, which :func:`footcheck.dynamics.peaks.refine_peak` removes by refining the
+candidate maxima on the closed form. Valid for 0 < zeta < 1.
 
 The ``newmark`` integrator is the average-acceleration Newmark-beta scheme
 (gamma = 1/2, beta = 1/4) used by the paper (Section 2.2).
@@ -24,7 +24,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 
 @dataclass(frozen=True)
@@ -128,33 +127,6 @@ class ClosedFormResponse:
 
     def acceleration(self, t: np.ndarray) -> np.ndarray:
         return self.state(t)[2]
-
-
-def peak_abs(fun, t: np.ndarray, *, n_refine: int = 4) -> tuple[float, float]:
-    """Peak of ``|fun(t)|`` over the span of grid ``t``: grid maximum, then local refinement.
-
-    Each of the ``n_refine`` largest grid maxima is refined by a bounded scalar search
-    on ``[t_k - dt, t_k + dt]``; with at least ~10 samples per period of the response
-    the true peak lies in one such bracket. Returns ``(peak, time)``.
-    """
-    y = np.abs(fun(t))
-    best = int(np.argmax(y))
-    peak, when = float(y[best]), float(t[best])
-    # local maxima of the sampled curve
-    inner = np.flatnonzero((y[1:-1] >= y[:-2]) & (y[1:-1] >= y[2:])) + 1
-    if inner.size == 0:
-        return peak, when
-    for k in inner[np.argsort(y[inner])[::-1][:n_refine]]:
-        a, b = t[k - 1], t[k + 1]
-        r = minimize_scalar(
-            lambda s: -abs(float(fun(np.array([s]))[0])),
-            bounds=(a, b),
-            method="bounded",
-            options={"xatol": 1e-9 * max(1.0, b)},
-        )
-        if -r.fun > peak:
-            peak, when = float(-r.fun), float(r.x)
-    return peak, when
 
 
 def newmark(

@@ -25,7 +25,8 @@ import math
 
 import numpy as np
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark, peak_abs
+from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark
 from footcheck.errors import ModelError, check_samples
 from footcheck.loads.step_frequency import choose_step_frequency, outside_walking_range
 from footcheck.loads.walking import crossing_time

@@ -5,7 +5,7 @@ oscillator from rest is computed on a uniform time grid over the whole duration,
 
 ``closed-form``
     :class:`footcheck.dynamics.sdof.ClosedFormResponse` sampled ``samples_per_cycle``
-    times per cycle of the fastest component, then :func:`footcheck.dynamics.sdof.peak_abs`
+    times per cycle of the fastest component, then :func:`footcheck.dynamics.peaks.peak_abs`
     refines the largest sampled maxima; or
 ``newmark``
     :func:`footcheck.dynamics.sdof.newmark` (average acceleration, the paper's scheme) with
@@ -23,12 +23,12 @@ import math
 
 import numpy as np
 
+from footcheck.dynamics.peaks import peak_abs
 from footcheck.dynamics.sdof import (
     ClosedFormResponse,
     HarmonicForce,
     Oscillator,
     newmark,
-    peak_abs,
 )
 from footcheck.loads.walking import WalkingLoad, murray_table2
 from footcheck.spectrum.engine import auto_duration

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark, peak_abs
+from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark
 
 OSC = Oscillator(mass=16545.0, omega=2 * math.pi * 3.78, zeta=0.01)  # paper's 30 m GSDF
 
@@ -73,11 +74,3 @@ def test_newmark_converges_to_exact_second_order():
         errs.append(np.max(np.abs(a - exact.acceleration(t))))
     assert errs[0] / errs[1] == pytest.approx(4, rel=0.15)
     assert errs[1] / errs[2] == pytest.approx(4, rel=0.15)
-
-
-def test_peak_refinement_finds_crest_between_samples():
-    # |cos(w t)| peaks at 1 exactly; a grid with 7 samples per period misses it by ~9 %
-    w = 2 * math.pi
-    t = np.linspace(0.05, 3.05, 22)
-    peak, when = peak_abs(lambda s: np.cos(w * s), t)
-    assert peak == pytest.approx(1.0, abs=1e-9)

@@ -10,7 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator
 from footcheck.fe.beam import BeamModel, PointMass
 from footcheck.fe.response import (
     ConvergenceError,

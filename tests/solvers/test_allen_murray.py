@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 from paper_bridges import SPANS, TABLE7, config
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator
 from footcheck.loads.step_frequency import resonant_step_frequency
 from footcheck.loads.walking import murray_table2
 from footcheck.solvers.allen_murray import allen_murray_acceleration

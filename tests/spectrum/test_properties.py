@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from paper_bridges import TABLE7
 
-from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, peak_abs
+from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator
 from footcheck.loads.step_frequency import resonant_step_frequency
 from footcheck.loads.walking import Harmonic, WalkingLoad, murray_table2
 from footcheck.spectrum import (
