@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-from footcheck.dynamics.peaks import peak_abs
+from footcheck.dynamics.peaks import refine_peak
 from footcheck.dynamics.sdof import ClosedFormResponse, HarmonicForce, Oscillator, newmark
 from footcheck.errors import ModelError, check_samples
 from footcheck.loads.step_frequency import choose_step_frequency, outside_walking_range
@@ -148,8 +148,8 @@ class GsdfSolver:
             check_samples(duration / dt, "bridge")
             t = np.arange(0.0, duration + dt / 2, dt)
             resp = ClosedFormResponse(osc, force)
-            peak, when = peak_abs(resp.acceleration, t, n_refine=8)
-            a = resp.acceleration(t) if keep else None
+            a = resp.acceleration(t)
+            peak, when = refine_peak(resp.acceleration, t, a, n_candidates=8)
             details["time_step_s"] = dt
             details["peak_refined"] = True
         else:
