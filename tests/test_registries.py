@@ -1,7 +1,5 @@
 """Registries agree: every method name in the spec has a solver; formats have renderers."""
 
-import typing
-
 from footcheck.render import RENDERERS
 from footcheck.solvers.registry import SOLVERS, UnknownMethod, get_solver
 from footcheck.spec.models import Spec
@@ -40,4 +38,7 @@ def test_formats_have_renderers():
     from footcheck.cli import Format
 
     assert {f.value for f in Format} <= set(RENDERERS)
-    assert typing.get_type_hints(RENDERERS["json"])  # annotated renderer
+    from footcheck.report import Report
+
+    for name, render in RENDERERS.items():  # every renderer takes the same report object
+        assert isinstance(render(Report(()), history=False, width=80, color=False), str), name
