@@ -53,17 +53,38 @@ def _read(path: Path) -> str | None:
     return None
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file, so nothing is left half-written."""
+def _write_atomic(path: Path, data: str | bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder, then rename it,
+    so that nothing is left half-written; the file gets the permissions ``open`` would give."""
     path = path.resolve()
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have made
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def _load_spec_file(path: Path, debug: bool):
+    """``(text, spec)`` of a spec file, or None after printing its problems (one line each)."""
+    from footcheck.spec import SpecError, load_spec
+
+    text = _read(path)
+    if text is None:
+        return None
+    try:
+        return text, load_spec(text, str(path))
+    except SpecError as exc:
+        for p in exc.problems:
+            _err(str(p))
+        return None
+    except Exception as exc:  # noqa: BLE001 - a loader bug is internal, not the user's
+        raise _internal(exc, debug) from None
 
 
 def _internal(exc: BaseException, debug: bool) -> typer.Exit:
@@ -98,24 +119,10 @@ def analyse(
     debug: Annotated[bool, typer.Option(help="Show tracebacks of internal errors.")] = False,
 ) -> None:
     """Check one or more bridges; exit 0 if every check passes, 1 if a limit is exceeded."""
-    from footcheck.spec import SpecError, load_spec
-
-    specs, bad = [], False
-    for path in files:
-        text = _read(path)
-        if text is None:
-            bad = True
-            continue
-        try:
-            specs.append((str(path), text, load_spec(text, str(path))))
-        except SpecError as exc:
-            for p in exc.problems:
-                _err(str(p))
-            bad = True
-        except Exception as exc:  # noqa: BLE001 - a loader bug is internal, not the user's
-            raise _internal(exc, debug) from None
-    if bad:
+    loaded = [(str(path), _load_spec_file(path, debug)) for path in files]
+    if any(item is None for _, item in loaded):
         raise typer.Exit(EXIT_INPUT)
+    specs = [(file, text, spec) for file, (text, spec) in loaded]
     try:
         from footcheck.analysis import analyse as run
         from footcheck.errors import ModelError
@@ -269,19 +276,11 @@ def _pedestrian(spec_file: Path | None, weight: str | None, debug: bool):
     load, speeds = murray_table2(), murray_table3()
     if spec_file is not None:
         from footcheck.problem import build_problem
-        from footcheck.spec import SpecError, load_spec
 
-        text = _read(spec_file)
-        if text is None:
+        item = _load_spec_file(spec_file, debug)
+        if item is None:
             raise typer.Exit(EXIT_INPUT)
-        try:
-            spec = load_spec(text, str(spec_file))
-        except SpecError as exc:
-            for p in exc.problems:
-                _err(str(p))
-            raise typer.Exit(EXIT_INPUT) from None
-        except Exception as exc:  # noqa: BLE001 - a loader bug is internal, not the user's
-            raise _internal(exc, debug) from None
+        _, spec = item
         try:
             problem = build_problem(spec)
         except Exception as exc:  # noqa: BLE001
@@ -307,24 +306,13 @@ def _check_target(path: Path, option: str) -> None:
 
 
 def _write_figure_atomic(spectrum, path: Path) -> None:
-    """Render the figure, then write it through a temporary file (same folder) and rename."""
+    """Render the figure, then write it atomically (:func:`_write_atomic`)."""
     from footcheck.spectrum.plot import figure_format, plot_spectrum
 
     with warnings.catch_warnings():  # matplotlib layout warnings are not the user's
         warnings.simplefilter("ignore", UserWarning)
         image = plot_spectrum(spectrum, figure_format(path))
-    path = path.resolve()
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(image)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 -> what open() would have made
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _write_atomic(path, image)
 
 
 @app.command()
