@@ -56,6 +56,10 @@ def test_newmark_and_exact_agree_as_step_shrinks(case):
             problem(step_frequency=fs, integrator="newmark", time_step=dt), case
         )
         errs.append(abs(nm.peak_acceleration / exact - 1))
+    # At dt = 1 ms: Newmark's period error (omega dt)^2 / 12 is 5e-5 for the resonant 2nd
+    # harmonic (omega = 23.8 rad/s), i.e. a detuning of 2.5 % of the half-power bandwidth
+    # 2 zeta (amplitude change ~3e-4), and the unrefined sampled peak loses up to
+    # (pi / 264)^2 / 2 = 7e-5 (264 steps per period at 3.78 Hz): 2e-3 bounds both with margin.
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 2e-3
 
