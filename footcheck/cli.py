@@ -678,13 +678,15 @@ def _acceptances(spec, file: str, config):
 def _criterion_locations(text: str, spec) -> dict[str, tuple[int, int]]:
     """Spec positions of each criterion (by id), method (``method:NAME``) and design code
     (``code:NAME``)."""
-    from footcheck.spec import locate
+    from footcheck.spec import locate_all
 
-    names = [c if isinstance(c, str) else c.name for c in spec.criteria]
-    out = {name: locate(text, f"criteria.{k}") for k, name in enumerate(names)}
-    out.update({f"method:{m}": locate(text, f"methods.{k}") for k, m in enumerate(spec.methods)})
-    out.update({f"code:{e.code}": locate(text, f"codes.{k}") for k, e in enumerate(spec.codes)})
-    return out
+    fields = {
+        c if isinstance(c, str) else c.name: f"criteria.{k}" for k, c in enumerate(spec.criteria)
+    }
+    fields.update({f"method:{m}": f"methods.{k}" for k, m in enumerate(spec.methods)})
+    fields.update({f"code:{e.code}": f"codes.{k}" for k, e in enumerate(spec.codes)})
+    at = locate_all(text, fields.values())
+    return {name: at[dotted] for name, dotted in fields.items()}
 
 
 def _load_specs(

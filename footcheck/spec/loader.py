@@ -11,6 +11,7 @@ import math
 import re
 import types
 import typing
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import yaml
@@ -383,10 +384,20 @@ def locate(text: str, dotted: str) -> tuple[int, int]:
 
     Used to place errors found after validation (:class:`footcheck.errors.ModelError`).
     """
+    return locate_all(text, [dotted])[dotted]
+
+
+def locate_all(text: str, fields: Iterable[str]) -> dict[str, tuple[int, int]]:
+    """Line and column of each field of ``fields`` (dotted, as :func:`locate`), the text
+    composed once."""
     marks: dict = {}
     _build(_compose(text), (), marks, [])
-    path = tuple(int(p) if p.isdigit() else p for p in dotted.split(".")) if dotted else ()
-    return position(marks, path)
+    return {
+        dotted: position(
+            marks, tuple(int(p) if p.isdigit() else p for p in dotted.split(".")) if dotted else ()
+        )
+        for dotted in fields
+    }
 
 
 def _dotted(path: Path) -> str:

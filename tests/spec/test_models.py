@@ -99,3 +99,24 @@ def test_segment_takes_missing_values_from_its_span_then_the_bridge():
     (g,) = build_problem(s).bridge.beam.segments
     assert g.flexural_stiffness == pytest.approx(205e9 * 0.03)
     assert g.mass_per_length == pytest.approx(1200.0)
+
+
+def test_locate_all_gives_each_field_its_own_line_and_column() -> None:
+    from footcheck.spec import locate, locate_all
+
+    text = (
+        "name: t\n"  # line 1
+        "bridge:\n"
+        "  spans: [30]\n"
+        "methods:\n"
+        "  - gsdf\n"  # line 5, col 5
+        "  - mdf\n"  # line 6, col 5
+        "criteria: [en1990]\n"  # line 7, the list at col 11
+    )
+    fields = ["methods.0", "methods.1", "criteria.0", "bridge.spans", "missing.key", ""]
+    at = locate_all(text, fields)
+    assert at["methods.0"] == (5, 5)
+    assert at["methods.1"] == (6, 5)
+    assert at["criteria.0"] == (7, 12)
+    assert at["missing.key"] == (1, 1)  # no such key, no parent: the top of the file
+    assert at == {f: locate(text, f) for f in fields}
