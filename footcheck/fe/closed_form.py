@@ -13,10 +13,16 @@ Structures*, 2nd ed., Sections 3-2 and 3-3), written for all modes at once::
 with ``C1, C2`` meeting the state ``(x0, v0)`` at ``t0``. The phasors ``exp(i W_j t)`` are
 shared by every mode, so the steady part is one matrix product; the same formulas as the
 per-mode class (same values to round-off), without a Python loop over the modes.
+
+On a uniform grid ``t_k = t_s + k h`` (:meth:`ModalHarmonicResponse.combined_on_grid`) every
+term is ``D_m rho_m^k`` with ``rho_m = exp(mu_m h)``; with ``k = j B + i`` the powers are the
+products ``rho_m^(j B) rho_m^i`` of two short tables, so the record is one small real matrix
+product and about ``2 sqrt(n)`` complex exponentials per term instead of ``n``.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -169,3 +175,49 @@ class ModalHarmonicResponse:
         a, lam = self._free_coefficients
         free = np.real(np.exp(np.multiply.outer(t - self.t0, lam)) @ (weights * a).T)
         return (self._steady(t, weights @ self._steady_coefficients) + free).T
+
+    @cached_property
+    def _exponents(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(mu_m, ref_m)``: the exponents of every term of the acceleration (the steady
+        phasors, then the free parts) and the time each is referred to: the acceleration is
+        ``Re sum_m K_m exp(mu_m (t - ref_m))`` with ``K`` the coefficients of
+        :meth:`combined_on_grid` (steady: per power or per harmonic, from t = 0; free: per
+        mode, from ``t0``)."""
+        powers = self._powers
+        steady = 1j * (self.w if powers is None else powers[0] * np.arange(powers[1].max() + 1))
+        _, lam = self._free_coefficients
+        mu = np.concatenate([steady, lam])
+        ref = np.concatenate([np.zeros(steady.size), np.full(lam.size, float(self.t0))])
+        return mu, ref
+
+    def combined_on_grid(
+        self, start: float, step: float, n: int, weights: np.ndarray
+    ) -> np.ndarray:
+        """:meth:`combined_acceleration` at the uniform times ``start + k step``,
+        ``k = 0 .. n - 1`` (shape (len(weights), n)); equal to round-off (a few ulp of the
+        phase, as for any time).
+
+        Each term ``K_pm exp(mu_m (t - ref_m))`` is ``D_pm rho_m^k`` with
+        ``D_pm = K_pm exp(mu_m (start - ref_m))`` and ``rho_m = exp(mu_m step)``; writing
+        ``k = j B + i`` (``B ~ sqrt(n)``), ``rho^k = rho^(j B) rho^i``, so the sum is
+        ``Re (D E_j) E_i^T``: a real matrix product of (n_points n / B, 2 M) by (2 M, B)
+        with ``M`` terms, and ``M (n / B + B)`` complex exponentials in all.
+        """
+        weights = np.asarray(weights, dtype=float)
+        n = int(n)
+        if n <= 0:
+            return np.zeros((weights.shape[0], 0))
+        a, _ = self._free_coefficients
+        coef = np.concatenate([weights @ self._steady_coefficients, weights * a], axis=1)
+        mu, ref = self._exponents
+        d = coef * np.exp(mu * (start - ref))  # (n_points, M)
+        block = max(1, math.isqrt(n - 1) + 1)
+        n_blocks = -(-n // block)
+        outer = np.exp(np.multiply.outer(np.arange(n_blocks) * (block * step), mu))  # (J, M)
+        inner = np.exp(np.multiply.outer(np.arange(block) * step, mu))  # (B, M)
+        x = d[:, None, :] * outer[None, :, :]  # (n_points, J, M)
+        m = mu.size
+        lhs = np.concatenate([x.real, -x.imag], axis=2).reshape(-1, 2 * m)
+        rhs = np.concatenate([inner.real.T, inner.imag.T], axis=0)  # (2 M, B)
+        out = (lhs @ rhs).reshape(weights.shape[0], n_blocks * block)
+        return out[:, :n]

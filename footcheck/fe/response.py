@@ -313,49 +313,98 @@ def result_from_record(
     )
 
 
-def _stationary_acceleration(
-    omega: np.ndarray,
-    zeta: np.ndarray,
-    phi_p: np.ndarray,
-    phi_r: np.ndarray,
-    amp: np.ndarray,
-    omg: np.ndarray,
-    phs: np.ndarray,
-    startup: str,
-    ramp_time: float,
-) -> Callable[[np.ndarray], np.ndarray]:
+class _StationaryRecord:
     """``t -> a(x_r, t)`` (n_points, len(t)) of the walker on the spot, every mode at once
-    (:class:`~footcheck.fe.closed_form.ModalHarmonicResponse`, unit modal mass).
+    (:class:`~footcheck.fe.closed_form.ModalHarmonicResponse`, unit modal mass), and the
+    same on a uniform grid (:meth:`on_uniform`, the record's samples).
 
     Mode ``n`` is loaded by ``phi_n(x_p) F(t)``. With ``startup="ramp"`` the load is
     ``r(t) F(t)`` up to ``T_r``: ``r F = F/2 - (F/2) cos(pi t / T_r)``, a sum of harmonics
     (``cos(W t + p) cos(w t) = [cos((W+w)t+p) + cos((W-w)t+p)]/2``), integrated exactly from
     rest; after ``T_r`` the response to ``F`` continues from the state at ``T_r``.
     """
-    force = np.outer(phi_p, amp)  # (n_modes, n_harmonics)
-    if startup != "ramp":
-        whole = ModalHarmonicResponse(omega, zeta, force, omg, phs)
-        return lambda t: whole.combined_acceleration(t, phi_r)
-    w_m = math.pi / ramp_time
-    first = ModalHarmonicResponse(
-        omega,
-        zeta,
-        np.concatenate([0.5 * force, -0.25 * force, -0.25 * force], axis=1),
-        np.concatenate([omg, omg + w_m, omg - w_m]),
-        np.concatenate([phs, phs, phs]),
-    )
-    x, v, _ = first.state(np.array([ramp_time]))
-    second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
 
-    def acc(t: np.ndarray) -> np.ndarray:
+    def __init__(
+        self,
+        omega: np.ndarray,
+        zeta: np.ndarray,
+        phi_p: np.ndarray,
+        phi_r: np.ndarray,
+        amp: np.ndarray,
+        omg: np.ndarray,
+        phs: np.ndarray,
+        startup: str,
+        ramp_time: float,
+    ):
+        force = np.outer(phi_p, amp)  # (n_modes, n_harmonics)
+        self.phi_r = phi_r
+        self.ramp_time = ramp_time if startup == "ramp" else None
+        if self.ramp_time is None:
+            self.first = None
+            self.second = ModalHarmonicResponse(omega, zeta, force, omg, phs)
+            return
+        w_m = math.pi / ramp_time
+        self.first = ModalHarmonicResponse(
+            omega,
+            zeta,
+            np.concatenate([0.5 * force, -0.25 * force, -0.25 * force], axis=1),
+            np.concatenate([omg, omg + w_m, omg - w_m]),
+            np.concatenate([phs, phs, phs]),
+        )
+        x, v, _ = self.first.state(np.array([ramp_time]))
+        self.second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
+
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        if self.first is None:
+            return self.second.combined_acceleration(t, self.phi_r)
         t = np.asarray(t, dtype=float)
-        early = t < ramp_time
-        q = np.empty((t.size, omega.size))
-        q[early] = first.acceleration(t[early])
-        q[~early] = second.acceleration(t[~early])
-        return phi_r @ q.T
+        early = t < self.ramp_time
+        q = np.empty((t.size, self.second.omega.size))
+        q[early] = self.first.acceleration(t[early])
+        q[~early] = self.second.acceleration(t[~early])
+        return self.phi_r @ q.T
 
-    return acc
+    def on_uniform(self, t: np.ndarray) -> np.ndarray:
+        """``self(t)`` for uniformly spaced ``t`` (an ``np.arange``), by
+        :meth:`~footcheck.fe.closed_form.ModalHarmonicResponse.combined_on_grid`: equal
+        to round-off, without one complex exponential per sample and term."""
+        n = t.size
+        if n < 2:
+            return self(t)
+        step = float(t[1] - t[0])
+        k = 0 if self.first is None else int(np.searchsorted(t, self.ramp_time))
+        parts = [] if k == 0 else [self.first.combined_on_grid(float(t[0]), step, k, self.phi_r)]
+        if k < n:
+            parts.append(self.second.combined_on_grid(float(t[k]), step, n - k, self.phi_r))
+        return parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
+
+
+def _output_parts(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> list[np.ndarray]:
+    """The uniformly spaced pieces (and the end point) whose union is :func:`_output_grid`."""
+    base = np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load))
+    parts = [base, np.array([duration])]
+    fast = [
+        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
+        for f, z in zip(freqs_hz, zeta, strict=True)
+        if f > f_load
+    ]
+    start = 0.0
+    for end in sorted({t for t, _ in fast}):
+        f_top = max(f for t, f in fast if t >= end)  # alive over [start, end)
+        parts.append(np.arange(start, end, 1.0 / (SAMPLES_PER_PERIOD * f_top)))
+        start = end
+    return parts
+
+
+def _merge_parts(parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray | None]:
+    """The sorted union of the times ``parts`` and, when it is not simply their
+    concatenation, the index of each of its times in that concatenation (None)."""
+    base, end = parts[0], parts[1]
+    if len(parts) == 2 and (base.size == 0 or base[-1] < end[0]):
+        return np.concatenate(parts), None  # already sorted and distinct
+    return np.unique(np.concatenate(parts), return_index=True)
 
 
 def _output_grid(
@@ -369,21 +418,14 @@ def _output_grid(
     mode alive there, so modes of nearly equal frequency (a multi-span bridge's band) share
     one set of samples instead of one each.
     """
-    base = np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load))
-    parts = [base, [duration]]
-    fast = [
-        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
-        for f, z in zip(freqs_hz, zeta, strict=True)
-        if f > f_load
-    ]
-    if not fast and base.size and base[-1] < duration:
-        return np.append(base, duration)  # np.unique of the two parts: already sorted
-    start = 0.0
-    for end in sorted({t for t, _ in fast}):
-        f_top = max(f for t, f in fast if t >= end)  # alive over [start, end)
-        parts.append(np.arange(start, end, 1.0 / (SAMPLES_PER_PERIOD * f_top)))
-        start = end
-    return np.unique(np.concatenate(parts))
+    return _merge_parts(_output_parts(freqs_hz, zeta, f_load, duration))[0]
+
+
+def _sampled(record: _StationaryRecord, parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The times of :func:`_output_grid` and ``record`` there, each uniform piece at once."""
+    time, index = _merge_parts(parts)
+    values = np.concatenate([record.on_uniform(p) for p in parts], axis=1)
+    return time, values if index is None else values[:, index]
 
 
 def stationary_response(
@@ -456,18 +498,16 @@ def stationary_response(
         raise ValueError(f"ramp_time must lie in (0, duration = {duration} s), got {ramp_time}")
     phi_p = shapes_at_points(s.basis, (xp,))[0]
     phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes)
-    acc = _stationary_acceleration(
-        s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time
-    )
+    acc = _StationaryRecord(s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time)
 
     f_load = max(omg) / (2 * math.pi)
-    time = _output_grid(s.basis.frequencies, s.zeta, f_load, duration)
+    time, grid = _sampled(acc, _output_parts(s.basis.frequencies, s.zeta, f_load, duration))
     return result_from_record(
         LoadCase.STATIONARY,
         s,
         time,
         acc,
-        acc(time),
+        grid,
         integrator="closed-form",
         dt=1.0 / (SAMPLES_PER_PERIOD * f_load),
         startup=startup,

@@ -421,10 +421,21 @@ def brent_max(
     crest of a unimodal ``fun``: the returned ``x`` is then within ``xtol`` of the crest,
     the guarantee of golden-section search to ``xtol``. ``known``, a
     ``(x, fun(x))`` inside ``[a, b]`` already evaluated, is the starting point (no call);
-    otherwise the search starts at the golden point. Returns the best ``(x, fun(x))``
-    evaluated.
+    otherwise the search starts at the golden point. A ``known`` point at an end of the
+    bracket (a crest at the end of the walking range) is first tested with one evaluation
+    ``xtol`` inside: if that is not larger, a unimodal ``fun`` has its crest within ``xtol``
+    of the end (it would otherwise rise from the end towards the crest), and the end is
+    returned; if it is larger, the search goes on from that point. Returns the best
+    ``(x, fun(x))`` evaluated.
     """
     tol = xtol / 2.0  # the loop stops when max(x - a, b - x) <= 2 tol
+    if known is not None and known[0] in (a, b) and b - a > xtol:
+        inside = b - xtol if known[0] == b else a + xtol
+        f_inside = float(fun(inside))
+        if f_inside <= known[1]:
+            return float(known[0]), float(known[1])
+        x, v = brent_max(fun, a, b, xtol, known=(inside, f_inside))
+        return (x, v) if v > known[1] else (float(known[0]), float(known[1]))
     if known is not None and a < known[0] < b:
         x, fx = float(known[0]), -float(known[1])
     else:

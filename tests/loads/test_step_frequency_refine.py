@@ -65,6 +65,38 @@ def test_brent_finds_crest_to_xtol(name, start):
     assert len(calls) <= 1.25 * len(golden)
 
 
+@pytest.mark.parametrize("crest", [1.89, 1.8899, 1.8897, 1.885, 1.86])
+def test_brent_from_a_known_end_finds_the_crest_to_xtol(crest):
+    # A known point at the bracket end b (a crest at the end of the walking range): one
+    # evaluation at b - xtol that is not larger certifies the crest within xtol of b for a
+    # unimodal function; otherwise Brent goes on inside. Reference: the crest of the
+    # resonance curve (Chopra, Section 3.2), compared with golden-section search.
+    def fun(x):
+        r = x / crest
+        return 1.0 / math.hypot(1.0 - r**2, 2.0 * ZETA * r)
+
+    true = crest * math.sqrt(1.0 - 2.0 * ZETA**2)
+    calls = []
+
+    def counted(x):
+        calls.append(x)
+        return fun(x)
+
+    a, b, xtol = 1.85, 1.89, 1e-4
+    x, v = brent_max(counted, a, b, xtol, known=(b, fun(b)))
+    assert x == pytest.approx(min(true, b), abs=xtol)
+    assert v == fun(x)
+    assert b not in calls
+    if true >= b - xtol:
+        assert len(calls) == 1  # certified at once
+    golden = []
+    golden_section_max(lambda y: golden.append(y) or fun(y), a, b, xtol)
+    assert len(calls) <= len(golden) + 1
+    # the mirror case: a known point at a
+    x, _ = brent_max(lambda y: fun(a + b - y), a, b, xtol, known=(a, fun(b)))
+    assert a + b - x == pytest.approx(min(true, b), abs=xtol)
+
+
 def test_brent_returns_the_known_point_when_nothing_evaluated_is_larger():
     # The known (x, value) is the starting best: Brent replaces it only by a larger value,
     # so a start that no evaluation beats comes back unchanged (as golden_section_max does).
