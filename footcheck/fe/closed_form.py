@@ -176,48 +176,87 @@ class ModalHarmonicResponse:
         free = np.real(np.exp(np.multiply.outer(t - self.t0, lam)) @ (weights * a).T)
         return (self._steady(t, weights @ self._steady_coefficients) + free).T
 
-    @cached_property
-    def _exponents(self) -> tuple[np.ndarray, np.ndarray]:
-        """``(mu_m, ref_m)``: the exponents of every term of the acceleration (the steady
-        phasors, then the free parts) and the time each is referred to: the acceleration is
-        ``Re sum_m K_m exp(mu_m (t - ref_m))`` with ``K`` the coefficients of
-        :meth:`combined_on_grid` (steady: per power or per harmonic, from t = 0; free: per
-        mode, from ``t0``)."""
-        powers = self._powers
-        steady = 1j * (self.w if powers is None else powers[0] * np.arange(powers[1].max() + 1))
-        _, lam = self._free_coefficients
-        mu = np.concatenate([steady, lam])
-        ref = np.concatenate([np.zeros(steady.size), np.full(lam.size, float(self.t0))])
-        return mu, ref
+    def terms(self, weights: np.ndarray) -> ExponentialSum:
+        """The acceleration combined with ``weights`` (n_points, n) as a sum of complex
+        exponentials: :meth:`combined_acceleration` is ``terms(weights).at(t)`` to round-off.
+
+        Steady part: ``-W_j^2 c_nj exp(i W_j t)`` per harmonic; free part:
+        ``A_n exp(lambda_n (t - t0))`` per mode (:attr:`_free_coefficients`); the weights are
+        applied to the coefficients. Written directly from the module's formulas with few
+        array operations (the per-call cost of a stationary response is mostly theirs).
+        """
+        weights = np.asarray(weights, dtype=float)
+        om, zeta, w = self.omega, self.zeta, np.asarray(self.w, dtype=float)
+        zw = zeta * om
+        wd = om * np.sqrt(1.0 - zeta**2)
+        h = 1.0 / ((om * om)[:, None] - w * w + 2j * zw[:, None] * w)
+        c = self.amplitude * h * np.exp(1j * np.asarray(self.phase))  # (n, J)
+        if self.t0 == 0.0:
+            xp0, vp0 = c.real.sum(axis=1), -(c.imag @ w)  # Re c, Re(i W c) at t = 0
+        else:
+            e0 = np.exp(1j * w * self.t0)
+            xp0, vp0 = np.real(c @ e0), np.real((1j * w * c) @ e0)
+        c1 = self.x0 - xp0
+        c2 = (self.v0 - vp0 + zw * c1) / wd
+        w2 = om * om
+        a1 = -2.0 * zw * (-zw * c1 + wd * c2) - w2 * c1
+        a2 = -2.0 * zw * (-zw * c2 - wd * c1) - w2 * c2
+        coef = np.concatenate([weights @ (c * -(w * w)), weights * (a1 - 1j * a2)], axis=1)
+        mu = np.concatenate([1j * w, -zw + 1j * wd])
+        ref = np.concatenate([np.zeros(w.size), np.full(om.size, float(self.t0))])
+        return ExponentialSum(coef, mu, ref)
 
     def combined_on_grid(
         self, start: float, step: float, n: int, weights: np.ndarray
     ) -> np.ndarray:
         """:meth:`combined_acceleration` at the uniform times ``start + k step``,
-        ``k = 0 .. n - 1`` (shape (len(weights), n)); equal to round-off (a few ulp of the
-        phase, as for any time).
+        ``k = 0 .. n - 1`` (shape (len(weights), n)): :meth:`ExponentialSum.on_grid`."""
+        return self.terms(weights).on_grid(start, step, n)
 
-        Each term ``K_pm exp(mu_m (t - ref_m))`` is ``D_pm rho_m^k`` with
-        ``D_pm = K_pm exp(mu_m (start - ref_m))`` and ``rho_m = exp(mu_m step)``; writing
-        ``k = j B + i`` (``B ~ sqrt(n)``), ``rho^k = rho^(j B) rho^i``, so the sum is
-        ``Re (D E_j) E_i^T``: a real matrix product of (n_points n / B, 2 M) by (2 M, B)
-        with ``M`` terms, and ``M (n / B + B)`` complex exponentials in all.
+
+@dataclass(frozen=True, eq=False)
+class ExponentialSum:
+    """``y_p(t) = Re sum_m coefficients[p, m] exp(exponents[m] (t - reference[m]))``.
+
+    Attributes
+    ----------
+    coefficients : ndarray
+        Complex, shape (n_points, M).
+    exponents : ndarray
+        Complex ``mu_m`` (1/s), shape (M,).
+    reference : ndarray
+        Time ``ref_m`` (s) each term is referred to, shape (M,).
+    """
+
+    coefficients: np.ndarray
+    exponents: np.ndarray
+    reference: np.ndarray
+
+    def at(self, t: np.ndarray) -> np.ndarray:
+        """``y(t)`` at any times, shape (n_points, len(t))."""
+        t = np.asarray(t, dtype=float).ravel()
+        mu = self.exponents
+        e = np.exp(np.multiply.outer(t, mu) - mu * self.reference)  # (n_t, M)
+        return (self.coefficients @ e.T).real
+
+    def on_grid(self, start: float, step: float, n: int) -> np.ndarray:
+        """``y`` at the uniform times ``start + k step``, ``k = 0 .. n - 1``, shape
+        (n_points, n); :meth:`at` of those times to round-off (a few ulp of the phase).
+
+        Each term is ``D_pm rho_m^k`` with ``D_pm = K_pm exp(mu_m (start - ref_m))`` and
+        ``rho_m = exp(mu_m step)``; writing ``k = j B + i`` (``B ~ sqrt(n)``),
+        ``rho^k = rho^(j B) rho^i``, so the sum is one complex matrix product
+        ``(D rho^(j B)) @ (rho^i)^T`` per point and ``M (n / B + B)`` exponentials in all
+        instead of ``M n``.
         """
-        weights = np.asarray(weights, dtype=float)
         n = int(n)
+        coef, mu = self.coefficients, self.exponents
         if n <= 0:
-            return np.zeros((weights.shape[0], 0))
-        a, _ = self._free_coefficients
-        coef = np.concatenate([weights @ self._steady_coefficients, weights * a], axis=1)
-        mu, ref = self._exponents
-        d = coef * np.exp(mu * (start - ref))  # (n_points, M)
-        block = max(1, math.isqrt(n - 1) + 1)
+            return np.zeros((coef.shape[0], 0))
+        d = coef * np.exp(mu * (start - self.reference))  # (n_points, M)
+        block = math.isqrt(n - 1) + 1
         n_blocks = -(-n // block)
         outer = np.exp(np.multiply.outer(np.arange(n_blocks) * (block * step), mu))  # (J, M)
         inner = np.exp(np.multiply.outer(np.arange(block) * step, mu))  # (B, M)
-        x = d[:, None, :] * outer[None, :, :]  # (n_points, J, M)
-        m = mu.size
-        lhs = np.concatenate([x.real, -x.imag], axis=2).reshape(-1, 2 * m)
-        rhs = np.concatenate([inner.real.T, inner.imag.T], axis=0)  # (2 M, B)
-        out = (lhs @ rhs).reshape(weights.shape[0], n_blocks * block)
-        return out[:, :n]
+        out = ((d[:, None, :] * outer[None, :, :]) @ inner.T).real  # (n_points, J, B)
+        return out.reshape(coef.shape[0], n_blocks * block)[:, :n]

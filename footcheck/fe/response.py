@@ -337,45 +337,45 @@ class _StationaryRecord:
         ramp_time: float,
     ):
         force = np.outer(phi_p, amp)  # (n_modes, n_harmonics)
-        self.phi_r = phi_r
         self.ramp_time = ramp_time if startup == "ramp" else None
         if self.ramp_time is None:
-            self.first = None
-            self.second = ModalHarmonicResponse(omega, zeta, force, omg, phs)
+            self.early = None
+            self.late = ModalHarmonicResponse(omega, zeta, force, omg, phs).terms(phi_r)
             return
         w_m = math.pi / ramp_time
-        self.first = ModalHarmonicResponse(
+        first = ModalHarmonicResponse(
             omega,
             zeta,
             np.concatenate([0.5 * force, -0.25 * force, -0.25 * force], axis=1),
             np.concatenate([omg, omg + w_m, omg - w_m]),
             np.concatenate([phs, phs, phs]),
         )
-        x, v, _ = self.first.state(np.array([ramp_time]))
-        self.second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
+        x, v, _ = first.state(np.array([ramp_time]))
+        second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
+        self.early, self.late = first.terms(phi_r), second.terms(phi_r)
 
     def __call__(self, t: np.ndarray) -> np.ndarray:
-        if self.first is None:
-            return self.second.combined_acceleration(t, self.phi_r)
-        t = np.asarray(t, dtype=float)
+        if self.early is None:
+            return self.late.at(t)
+        t = np.asarray(t, dtype=float).ravel()
         early = t < self.ramp_time
-        q = np.empty((t.size, self.second.omega.size))
-        q[early] = self.first.acceleration(t[early])
-        q[~early] = self.second.acceleration(t[~early])
-        return self.phi_r @ q.T
+        out = np.empty((self.late.coefficients.shape[0], t.size))
+        out[:, early] = self.early.at(t[early])
+        out[:, ~early] = self.late.at(t[~early])
+        return out
 
     def on_uniform(self, t: np.ndarray) -> np.ndarray:
         """``self(t)`` for uniformly spaced ``t`` (an ``np.arange``), by
-        :meth:`~footcheck.fe.closed_form.ModalHarmonicResponse.combined_on_grid`: equal
-        to round-off, without one complex exponential per sample and term."""
+        :meth:`~footcheck.fe.closed_form.ExponentialSum.on_grid`: equal to round-off,
+        without one complex exponential per sample and term."""
         n = t.size
         if n < 2:
             return self(t)
         step = float(t[1] - t[0])
-        k = 0 if self.first is None else int(np.searchsorted(t, self.ramp_time))
-        parts = [] if k == 0 else [self.first.combined_on_grid(float(t[0]), step, k, self.phi_r)]
+        k = 0 if self.early is None else int(np.searchsorted(t, self.ramp_time))
+        parts = [] if k == 0 else [self.early.on_grid(float(t[0]), step, k)]
         if k < n:
-            parts.append(self.second.combined_on_grid(float(t[k]), step, n - k, self.phi_r))
+            parts.append(self.late.on_grid(float(t[k]), step, n - k))
         return parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
 
 
