@@ -234,10 +234,13 @@ class BeamModel:
             **kwargs,
         )
 
-    @property
+    @cached_property
     def span_ends(self) -> np.ndarray:
-        """Coordinates (m) of the span ends, ``len(spans) + 1`` values from 0."""
-        return np.concatenate([[0.0], np.cumsum([s.length for s in self.spans])])
+        """Coordinates (m) of the span ends, ``len(spans) + 1`` values from 0 (read-only,
+        computed once per model: the fields are frozen)."""
+        ends = np.concatenate([[0.0], np.cumsum([s.length for s in self.spans])])
+        ends.setflags(write=False)
+        return ends
 
     @property
     def total_length(self) -> float:
@@ -389,14 +392,15 @@ class Mesh:
     free: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
-        free = np.setdiff1d(np.arange(2 * self.nodes.size), self.restrained)
-        object.__setattr__(self, "free", free)
+        keep = np.ones(2 * self.nodes.size, dtype=bool)
+        keep[self.restrained] = False
+        object.__setattr__(self, "free", np.flatnonzero(keep))  # sorted, as setdiff1d
 
     @property
     def n_elements(self) -> int:
         return self.nodes.size - 1
 
-    @property
+    @cached_property
     def lengths(self) -> np.ndarray:
         """Element lengths (m)."""
         return np.diff(self.nodes)
@@ -412,11 +416,13 @@ class Mesh:
         """Element index and local coordinate ``xi`` in [0, 1] of points ``x`` (m)."""
         x = np.asarray(x, dtype=float)
         total = self.nodes[-1]
-        if np.any(x < -_GEOM_TOL) or np.any(x > total + _GEOM_TOL):
+        if x.size and (x.min() < -_GEOM_TOL or x.max() > total + _GEOM_TOL):
             raise ValueError(f"points must lie on the beam, 0 <= x <= {total} m")
-        e = np.clip(np.searchsorted(self.nodes, x, side="right") - 1, 0, self.n_elements - 1)
+        # np.minimum/np.maximum: np.clip's values, with less per-call overhead
+        e = np.searchsorted(self.nodes, x, side="right") - 1
+        e = np.minimum(np.maximum(e, 0), self.n_elements - 1)
         L = self.lengths[e]
-        xi = np.clip((x - self.nodes[e]) / L, 0.0, 1.0)
+        xi = np.minimum(np.maximum((x - self.nodes[e]) / L, 0.0), 1.0)
         return e, xi
 
     def expand(self, u_free: np.ndarray) -> np.ndarray:
@@ -550,7 +556,8 @@ def _properties_at_points(model: BeamModel, x: np.ndarray) -> tuple[np.ndarray, 
     wins, as in ``properties_at``), then the distributed added masses summed.
     """
     ends = model.span_ends
-    i = np.clip(np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1, 0, len(model.spans) - 1)
+    i = np.searchsorted(ends, x + _GEOM_TOL, side="right") - 1
+    i = np.minimum(np.maximum(i, 0), len(model.spans) - 1)  # np.clip, cheaper
     ei = np.array([s.flexural_stiffness for s in model.spans])[i]
     mass = np.array([s.mass_per_length for s in model.spans])[i]
     for g in reversed(model.segments):
@@ -590,15 +597,16 @@ def mesh_beam(
         _check_positive("max_element_length (m)", max_element_length)
     total = model.total_length
     extra = np.asarray(extra_nodes, dtype=float).ravel()
-    if np.any(extra < -_GEOM_TOL) or np.any(extra > total + _GEOM_TOL):
+    if extra.size and (extra.min() < -_GEOM_TOL or extra.max() > total + _GEOM_TOL):
         raise ValueError(f"extra nodes {extra.tolist()} must lie on the beam [0, {total}] m")
-    pts = _unique_points(np.concatenate([model.breakpoints(), np.clip(extra, 0.0, total)]))
+    extra = np.minimum(np.maximum(extra, 0.0), total)
+    pts = _unique_points(np.concatenate([model.breakpoints(), extra]))
     ends = model.span_ends
     nodes = [np.array([0.0])]
-    for a, b in zip(pts[:-1], pts[1:], strict=True):
+    for a, b in zip(pts[:-1].tolist(), pts[1:].tolist(), strict=True):
         if elements_per_span is not None:
-            s = int(np.clip(np.searchsorted(ends, 0.5 * (a + b)) - 1, 0, len(model.spans) - 1))
-            ls = model.spans[s].length
+            s = int(np.searchsorted(ends, 0.5 * (a + b))) - 1
+            ls = model.spans[min(max(s, 0), len(model.spans) - 1)].length
             n = max(1, math.ceil(elements_per_span * (b - a) / ls - 1e-9))
         else:
             n = max(1, math.ceil((b - a) / max_element_length - 1e-9))

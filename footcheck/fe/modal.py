@@ -151,7 +151,7 @@ def _all_modes(system: FeSystem) -> tuple[np.ndarray, np.ndarray]:
 def _signed(system: FeSystem, lam: np.ndarray, vec: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``(omega, shapes)`` with the largest deflection entry of each shape positive."""
     lam = np.clip(lam, 0.0, None)  # round-off below zero for a stable system is noise
-    w_rows = np.flatnonzero(np.isin(system.mesh.free, 2 * np.arange(system.mesh.nodes.size)))
+    w_rows = np.flatnonzero(system.mesh.free % 2 == 0)  # deflection DOFs 2 i
     defl = vec[w_rows] if w_rows.size else vec
     sign = np.sign(defl[np.argmax(np.abs(defl), axis=0), np.arange(vec.shape[1])])
     sign[sign == 0] = 1.0
