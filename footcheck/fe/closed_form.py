@@ -178,33 +178,12 @@ class ModalHarmonicResponse:
 
     def terms(self, weights: np.ndarray) -> ExponentialSum:
         """The acceleration combined with ``weights`` (n_points, n) as a sum of complex
-        exponentials: :meth:`combined_acceleration` is ``terms(weights).at(t)`` to round-off.
-
-        Steady part: ``-W_j^2 c_nj exp(i W_j t)`` per harmonic; free part:
-        ``A_n exp(lambda_n (t - t0))`` per mode (:attr:`_free_coefficients`); the weights are
-        applied to the coefficients. Written directly from the module's formulas with few
-        array operations (the per-call cost of a stationary response is mostly theirs).
-        """
-        weights = np.asarray(weights, dtype=float)
-        om, zeta, w = self.omega, self.zeta, np.asarray(self.w, dtype=float)
-        zw = zeta * om
-        wd = om * np.sqrt(1.0 - zeta**2)
-        h = 1.0 / ((om * om)[:, None] - w * w + 2j * zw[:, None] * w)
-        c = self.amplitude * h * np.exp(1j * np.asarray(self.phase))  # (n, J)
-        if self.t0 == 0.0:
-            xp0, vp0 = c.real.sum(axis=1), -(c.imag @ w)  # Re c, Re(i W c) at t = 0
-        else:
-            e0 = np.exp(1j * w * self.t0)
-            xp0, vp0 = np.real(c @ e0), np.real((1j * w * c) @ e0)
-        c1 = self.x0 - xp0
-        c2 = (self.v0 - vp0 + zw * c1) / wd
-        w2 = om * om
-        a1 = -2.0 * zw * (-zw * c1 + wd * c2) - w2 * c1
-        a2 = -2.0 * zw * (-zw * c2 - wd * c1) - w2 * c2
-        coef = np.concatenate([weights @ (c * -(w * w)), weights * (a1 - 1j * a2)], axis=1)
-        mu = np.concatenate([1j * w, -zw + 1j * wd])
-        ref = np.concatenate([np.zeros(w.size), np.full(om.size, float(self.t0))])
-        return ExponentialSum(coef, mu, ref)
+        exponentials: :meth:`combined_acceleration` is ``terms(weights).at(t)`` to round-off
+        (:func:`harmonic_terms`)."""
+        return harmonic_terms(
+            self.omega, self.zeta, self.amplitude, self.w, self.phase, weights,
+            self.t0, self.x0, self.v0,
+        )  # fmt: skip
 
     def combined_on_grid(
         self, start: float, step: float, n: int, weights: np.ndarray
@@ -214,16 +193,64 @@ class ModalHarmonicResponse:
         return self.terms(weights).on_grid(start, step, n)
 
 
+def harmonic_terms(
+    omega: np.ndarray,
+    zeta: np.ndarray,
+    amplitude: np.ndarray,
+    w: np.ndarray,
+    phase: np.ndarray,
+    weights: np.ndarray,
+    t0: float = 0.0,
+    x0: np.ndarray | float = 0.0,
+    v0: np.ndarray | float = 0.0,
+) -> ExponentialSum:
+    """``weights @ q''(t)`` of :class:`ModalHarmonicResponse` as an :class:`ExponentialSum`,
+    for one load or a batch of loads (leading axes of ``w``, shape (..., J), and of
+    ``amplitude``, (..., n, J); the same modes, phases, weights and start).
+
+    Steady part: ``-W_j^2 c_nj exp(i W_j t)`` per harmonic; free part
+    ``A_n exp(lambda_n (t - t0))`` per mode with ``A = a1 - i a2``,
+    ``lambda = -zeta omega + i omega_d`` (the module's formulas, as in
+    :attr:`ModalHarmonicResponse._free_coefficients`); the weights (n_points, n) are applied
+    to the coefficients. Written with few array operations: the per-call cost of a
+    stationary response is mostly theirs.
+    """
+    weights = np.asarray(weights, dtype=float)
+    w = np.asarray(w, dtype=float)
+    zw = zeta * omega
+    wd = omega * np.sqrt(1.0 - zeta**2)
+    wj = w[..., None, :]  # (..., 1, J)
+    h = 1.0 / ((omega * omega)[:, None] - wj * wj + 2j * zw[:, None] * wj)  # (..., n, J)
+    c = amplitude * h * np.exp(1j * np.asarray(phase, dtype=float))
+    if t0 == 0.0:
+        xp0, vp0 = c.real.sum(axis=-1), -(c.imag @ w[..., :, None])[..., 0]
+    else:
+        e0 = np.exp(1j * w * t0)[..., :, None]
+        xp0, vp0 = (c @ e0)[..., 0].real, ((1j * wj * c) @ e0)[..., 0].real
+    c1 = x0 - xp0
+    c2 = (v0 - vp0 + zw * c1) / wd
+    w2 = omega * omega
+    a1 = -2.0 * zw * (-zw * c1 + wd * c2) - w2 * c1
+    a2 = -2.0 * zw * (-zw * c2 - wd * c1) - w2 * c2
+    steady = weights @ (c * -(wj * wj))  # (..., P, J)
+    free = weights * (a1 - 1j * a2)[..., None, :]  # (..., P, n)
+    coef = np.concatenate([steady, free], axis=-1)
+    lam = np.broadcast_to(-zw + 1j * wd, w.shape[:-1] + omega.shape)
+    mu = np.concatenate([1j * w, lam], axis=-1)
+    ref = np.concatenate([np.zeros(w.shape[-1]), np.full(omega.size, float(t0))])
+    return ExponentialSum(coef, mu, ref)
+
+
 @dataclass(frozen=True, eq=False)
 class ExponentialSum:
-    """``y_p(t) = Re sum_m coefficients[p, m] exp(exponents[m] (t - reference[m]))``.
+    """``y_p(t) = Re sum_m coefficients[..., p, m] exp(exponents[..., m] (t - reference[m]))``.
 
     Attributes
     ----------
     coefficients : ndarray
-        Complex, shape (n_points, M).
+        Complex, shape (..., n_points, M): leading axes for a batch of sums.
     exponents : ndarray
-        Complex ``mu_m`` (1/s), shape (M,).
+        Complex ``mu_m`` (1/s), shape (..., M).
     reference : ndarray
         Time ``ref_m`` (s) each term is referred to, shape (M,).
     """
@@ -233,15 +260,21 @@ class ExponentialSum:
     reference: np.ndarray
 
     def at(self, t: np.ndarray) -> np.ndarray:
-        """``y(t)`` at any times, shape (n_points, len(t))."""
-        t = np.asarray(t, dtype=float).ravel()
-        mu = self.exponents
-        e = np.exp(np.multiply.outer(t, mu) - mu * self.reference)  # (n_t, M)
-        return (self.coefficients @ e.T).real
+        """``y(t)`` at any times, shape (..., n_points, len(t)); or, for ``t`` of the shape
+        (..., n_points, T) of the result, each point of each sum at its own times."""
+        t = np.asarray(t, dtype=float)
+        coef = self.coefficients
+        mu = self.exponents[..., None, :]  # (..., 1, M)
+        shift = (self.exponents * self.reference)[..., None, :]
+        if t.ndim == coef.ndim:  # own times: (..., P, T, M)
+            e = np.exp(t[..., None] * mu[..., None, :, :] - shift[..., None, :, :])
+            return np.einsum("...pm,...ptm->...pt", coef, e).real
+        e = np.exp(t.ravel()[:, None] * mu - shift)  # (..., T, M)
+        return (coef @ np.swapaxes(e, -1, -2)).real
 
     def on_grid(self, start: float, step: float, n: int) -> np.ndarray:
         """``y`` at the uniform times ``start + k step``, ``k = 0 .. n - 1``, shape
-        (n_points, n); :meth:`at` of those times to round-off (a few ulp of the phase).
+        (..., n_points, n); :meth:`at` of those times to round-off (a few ulp of the phase).
 
         Each term is ``D_pm rho_m^k`` with ``D_pm = K_pm exp(mu_m (start - ref_m))`` and
         ``rho_m = exp(mu_m step)``; writing ``k = j B + i`` (``B ~ sqrt(n)``),
@@ -252,11 +285,13 @@ class ExponentialSum:
         n = int(n)
         coef, mu = self.coefficients, self.exponents
         if n <= 0:
-            return np.zeros((coef.shape[0], 0))
-        d = coef * np.exp(mu * (start - self.reference))  # (n_points, M)
+            return np.zeros(coef.shape[:-1] + (0,))
+        d = coef * np.exp(mu * (start - self.reference))[..., None, :]  # (..., P, M)
         block = math.isqrt(n - 1) + 1
         n_blocks = -(-n // block)
-        outer = np.exp(np.multiply.outer(np.arange(n_blocks) * (block * step), mu))  # (J, M)
-        inner = np.exp(np.multiply.outer(np.arange(block) * step, mu))  # (B, M)
-        out = ((d[:, None, :] * outer[None, :, :]) @ inner.T).real  # (n_points, J, B)
-        return out.reshape(coef.shape[0], n_blocks * block)[:, :n]
+        mu_ = mu[..., None, :]
+        outer = np.exp((np.arange(n_blocks) * (block * step))[:, None] * mu_)  # (..., J, M)
+        inner = np.exp((np.arange(block) * step)[:, None] * mu_)  # (..., B, M)
+        x = d[..., :, None, :] * outer[..., None, :, :]  # (..., P, J, M)
+        out = (x @ np.swapaxes(inner, -1, -2)[..., None, :, :]).real  # (..., P, J, B)
+        return out.reshape(coef.shape[:-1] + (n_blocks * block,))[..., :n]

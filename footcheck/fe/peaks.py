@@ -3,7 +3,9 @@
 :func:`refine_rows` is :func:`footcheck.dynamics.peaks.refine_peak` applied to every row of
 a record ``y = fun(t)`` of shape (n_points, len(t)), with the same candidates, sub-samples
 and parabolic vertex per row, but ``fun`` (which gives every point at once) called twice
-in all instead of twice per point.
+in all instead of twice per point. :func:`refine_own_rows` is the same for many records
+sampled at common times, each evaluated at its own candidate times (a batch of step
+frequencies), every row at once.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from footcheck.dynamics.peaks import candidate_brackets, vertex_times
+from footcheck.dynamics.peaks import candidate_brackets, parabolic_vertex, vertex_times
 
 
 def refine_rows(
@@ -58,3 +60,54 @@ def refine_rows(
         if vv[m] > best_v[j]:
             best_v[j], best_t[j] = float(vv[m]), float(tv[m])
     return best_v, best_t
+
+
+def refine_own_rows(
+    fun: Callable[[np.ndarray], np.ndarray],
+    t: np.ndarray,
+    y: np.ndarray,
+    *,
+    n_candidates: int = 8,
+    n_sub: int = 16,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per row of ``y`` (n_rows, len(t)): ``(max |fun|, time)`` by the refinement of
+    :func:`~footcheck.dynamics.peaks.refine_peak`, all rows in one pass.
+
+    ``fun(times)`` takes times of shape (n_rows, T), one row of times per record, and
+    returns the records there, shape (n_rows, T). Each row's local maxima of ``|y|`` are
+    ranked by their :func:`~footcheck.dynamics.peaks.parabolic_vertex`, the brackets of the
+    ``n_candidates`` best resampled at ``n_sub`` steps and ``fun`` evaluated once more at
+    each parabolic vertex (``fun`` is called twice in all); a row with fewer maxima
+    resamples its largest sample's bracket in their place. Every value returned is a
+    value of ``fun`` or a sample.
+    """
+    a = np.abs(y)
+    n_rows, n_t = a.shape
+    rows = np.arange(n_rows)
+    k = np.argmax(a, axis=1)
+    best_v, best_t = a[rows, k], t[k]
+    if n_t < 3:
+        return best_v, best_t
+    mid = a[:, 1:-1]
+    r, c = np.nonzero((mid >= a[:, :-2]) & (mid >= a[:, 2:]))  # local maxima, by row
+    rank = parabolic_vertex(a[r, c], a[r, c + 1], a[r, c + 2])
+    order = np.lexsort((-rank, r))  # by row, best first
+    r, c = r[order], c[order] + 1
+    place = np.arange(r.size) - np.searchsorted(r, r)  # rank within the row
+    keep = place < n_candidates
+    n_c = min(n_candidates, n_t - 2)
+    top = np.repeat(np.clip(k, 1, n_t - 2)[:, None], n_c, axis=1)  # rows short of maxima
+    top[r[keep], place[keep]] = c[keep]
+    lo, hi = t[top - 1], t[top + 1]
+    sub = np.linspace(0.0, 1.0, n_sub + 1)
+    ts = lo[..., None] + (hi - lo)[..., None] * sub  # (n_rows, n_c, n_sub + 1)
+    vs = np.abs(fun(ts.reshape(n_rows, -1))).reshape(ts.shape)
+    flat = n_rows * n_c
+    tv = vertex_times(vs.reshape(flat, -1), ts.reshape(flat, -1), (hi - lo).ravel(), n_sub).reshape(
+        n_rows, n_c
+    )
+    vv = np.abs(fun(tv))
+    all_v = np.concatenate([best_v[:, None], vs.reshape(n_rows, -1), vv], axis=1)
+    all_t = np.concatenate([best_t[:, None], ts.reshape(n_rows, -1), tv], axis=1)
+    j = np.argmax(all_v, axis=1)
+    return all_v[rows, j], all_t[rows, j]

@@ -65,10 +65,10 @@ from footcheck.capabilities import LoadCase
 from footcheck.dynamics.damping import ModeDamping
 from footcheck.dynamics.sdof import steady_state_duration
 from footcheck.fe.beam import BeamModel, FeSystem, assemble, mesh_beam
-from footcheck.fe.closed_form import ModalHarmonicResponse
+from footcheck.fe.closed_form import ModalHarmonicResponse, harmonic_terms
 from footcheck.fe.hermite_hold import FORCE_TOLERANCE, HermiteHold, hold_time_step
 from footcheck.fe.modal import ModalBasis, default_cutoff_hz, modal_analysis
-from footcheck.fe.peaks import refine_rows
+from footcheck.fe.peaks import refine_own_rows, refine_rows
 from footcheck.fe.walking_force import free_end_fades, walker_modal_loads, walker_speed
 from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time
 
@@ -500,7 +500,7 @@ def stationary_response(
     phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes)
     acc = _StationaryRecord(s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time)
 
-    f_load = max(omg) / (2 * math.pi)
+    f_load = float(omg.max()) / (2 * math.pi)
     time, grid = _sampled(acc, _output_parts(s.basis.frequencies, s.zeta, f_load, duration))
     return result_from_record(
         LoadCase.STATIONARY,
@@ -514,6 +514,88 @@ def stationary_response(
         step_frequency=float(step_frequency),
         load_position=xp,
     )
+
+
+def stationary_peaks(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequencies: Sequence[float] | np.ndarray,
+    *,
+    position: float | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    duration: float | None = None,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> np.ndarray:
+    """Peak ``|a|`` (largest over the response points) of :func:`stationary_response` at
+    each step frequency, all evaluated together: the worst-f_s search's response.
+
+    The same set-up, closed form and peak refinement, sampled on one grid for the whole
+    batch: :func:`_output_grid` for the highest load frequency of the batch, so that every
+    record is sampled at least as finely as its own grid would sample it (the grid rule is
+    a lower bound on the samples per period), and refined by
+    :func:`~footcheck.fe.peaks.refine_own_rows`. A peak therefore differs from
+    ``stationary_response(...).peak_acceleration`` only by the refinement's error
+    (~1e-9 relative, :mod:`footcheck.dynamics.peaks`), never by more than that: every value
+    is ``|a|`` at an actual time. ``startup="ramp"`` evaluates one
+    :func:`stationary_response` per step frequency.
+    """
+    fs = np.asarray(step_frequencies, dtype=float).ravel()
+    kw = dict(
+        position=position, response_points=response_points, damping=damping,
+        duration=duration, startup=startup, ramp_time=ramp_time,
+        elements_per_span=elements_per_span, max_element_length=max_element_length,
+        mass_matrix=mass_matrix, n_modes=n_modes, cutoff_hz=cutoff_hz,
+    )  # fmt: skip
+    if startup == "ramp" or fs.size == 0:
+        return np.array([stationary_response(model, load, f, **kw).peak_acceleration for f in fs])
+    if response_points is None and position is not None:
+        response_points = position
+    s = prepare(
+        model,
+        load,
+        response_points,
+        [] if position is None else [position],
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    xp = s.points[0] if position is None else float(position)
+    amp, _, phs = load.components(1.0)
+    omg = np.array([load.components(float(f))[1] for f in fs])  # (F, J)
+    if duration is None:
+        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
+    phi_p = shapes_at_points(s.basis, (xp,))[0]
+    phi_r = shapes_at_points(s.basis, s.points)
+    terms = harmonic_terms(s.basis.omega, s.zeta, np.outer(phi_p, amp), omg, phs, phi_r)
+    f_load = float(omg.max()) / (2 * math.pi)
+    parts = _output_parts(s.basis.frequencies, s.zeta, f_load, duration)
+    time, index = _merge_parts(parts)
+    values = [
+        terms.on_grid(float(p[0]), float(p[1] - p[0]), p.size) if p.size > 1 else terms.at(p)
+        for p in parts
+    ]
+    grid = np.concatenate(values, axis=-1)  # (F, P, n_t)
+    if index is not None:
+        grid = grid[..., index]
+    n_points = len(s.points)
+    rows = grid.reshape(fs.size * n_points, -1)
+
+    def fun(t_rows: np.ndarray) -> np.ndarray:
+        return terms.at(t_rows.reshape(fs.size, n_points, -1)).reshape(t_rows.shape)
+
+    peaks, _ = refine_own_rows(fun, time, rows)
+    return peaks.reshape(fs.size, n_points).max(axis=1)
 
 
 def moving_response(
@@ -795,10 +877,11 @@ def screen_modes(
         n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )
-    phi_r = s.basis.shape_at(np.array(s.points))  # (n_points, n_modes)
+    phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes), shared with responses
     if case == LoadCase.STATIONARY:
         xp = s.points[0] if position is None else float(position)
-        weights = phi_r * s.basis.shape_at(xp)[0]  # signed: the screen adds them coherently
+        # signed: the screen adds them coherently
+        weights = phi_r * shapes_at_points(s.basis, (xp,))[0]
     else:
         reach = np.abs(s.basis.full_shapes[0::2]).max(axis=0)  # deflection DOFs at the nodes
         weights = np.abs(phi_r) * reach

@@ -235,6 +235,7 @@ def maximise_over_range(
     n_candidates: int = 6,
     screen_keep: float = 0.25,
     refine_gap: float = 0.1,
+    prefetch: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> tuple[float, float]:
     """Worst-case step frequency: coarse grid, then bounded refinement of the best peaks.
 
@@ -256,16 +257,37 @@ def maximise_over_range(
     :func:`maximise_over_range_vectorised` is the same search for a response that takes
     an array of step frequencies.
 
+    ``prefetch``, the same response for an array of step frequencies (one call, cheaper
+    than one ``response`` each), evaluates at once the candidates and the opening steps
+    of Brent's method on the bracket of the largest screen value
+    (:func:`brent_opening`, assuming each is below the candidate, as near a crest);
+    ``response`` then gives only the other values. The search is otherwise the same: the
+    same step frequencies are evaluated in the same order.
+
     Returns
     -------
     (step_frequency, response) : tuple of float
     """
     lo, hi = load.step_range
-    grid, _ = _search_grid(f1, load, n_grid, modes, coherent, n_candidates, screen_keep)
+    grid, screen = _search_grid(f1, load, n_grid, modes, coherent, n_candidates, screen_keep)
+    half = _half_width(load, n_grid, modes is not None)
+    if prefetch is not None:
+        ahead = grid.tolist()
+        if screen is not None:
+            k = int(np.argmax(screen))
+            a, b = max(lo, grid[k] - half), min(hi, grid[k] + half)
+            ahead += brent_opening(float(grid[k]), a, b, xtol)
+        got = np.asarray(prefetch(np.array(ahead)), dtype=float).tolist()
+        known = dict(zip(ahead, got, strict=True))
+        scalar = response
+
+        def response(f: float) -> float:
+            f = float(f)
+            return known[f] if f in known else scalar(f)
+
     values = np.array([response(float(f)) for f in grid])
     best_f, best_v = float(grid[int(np.argmax(values))]), float(values.max())
     top = _brackets(values, n_refine, modes is not None, refine_gap)
-    half = _half_width(load, n_grid, modes is not None)
     for k in top:
         a, b = max(lo, grid[k] - half), min(hi, grid[k] + half)
         if b - a <= xtol:
@@ -488,6 +510,31 @@ def brent_max(
     if known is not None and -fx < known[1]:
         return float(known[0]), float(known[1])
     return float(x), -fx
+
+
+def brent_opening(x: float, a: float, b: float, xtol: float) -> list[float]:
+    """The step frequencies :func:`brent_max` evaluates first from ``known = (x, fun(x))``
+    on ``[a, b]`` while each value is below ``fun(x)``: the point ``xtol`` inside for a
+    known end; otherwise its two golden-section steps, one into each side (with one known
+    point there is no parabola yet). The same floating-point expressions as
+    :func:`brent_max`, so that its calls find them."""
+    if not b - a > xtol:
+        return []
+    if x in (a, b):
+        return [b - xtol if x == b else a + xtol]
+    if not a < x < b:
+        return []
+    out = []
+    for _ in range(2):
+        m = 0.5 * (a + b)
+        e = (b - x) if x < m else (a - x)
+        u = x + _GOLDEN_STEP * e
+        out.append(u)
+        if u < x:
+            a = u
+        else:
+            b = u
+    return out
 
 
 #: 1 / golden ratio

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from footcheck.capabilities import LoadCase
 from footcheck.errors import ModelError, check_samples
 from footcheck.fe.hermite_hold import FORCE_TOLERANCE
@@ -20,6 +22,7 @@ from footcheck.fe.response import (
     MdfResult,
     converge_mesh,
     screen_modes,
+    stationary_peaks,
     with_more_modes,
 )
 from footcheck.loads.step_frequency import governing_harmonic, maximise_over_range
@@ -195,6 +198,12 @@ def fe_solve(
             searched[(float(fs), o.mdf.search_elements)] = r
         return r.peak_acceleration
 
+    def peaks(fs: np.ndarray) -> np.ndarray:
+        # the candidates and Brent's opening steps in one call (stationary walker)
+        return stationary_peaks(
+            beam, problem.load, fs, elements_per_span=o.mdf.search_elements, **kw
+        )
+
     if choice.value is None:
         fs = maximise_over_range(
             peak,
@@ -204,6 +213,7 @@ def fe_solve(
                 beam, problem.load, load_case, elements_per_span=o.mdf.search_elements, **kw
             ),
             coherent=load_case == LoadCase.STATIONARY,
+            prefetch=peaks if load_case == LoadCase.STATIONARY else None,
         )[0]
     else:
         fs = choice.value

@@ -87,3 +87,23 @@ def test_uniform_grid_record_equals_the_record_at_those_times(w, n):
     got = vec.combined_on_grid(start, step, n, weights)
     assert got.shape == (2, n)
     assert np.max(np.abs(got - want)) <= 1e-12 * np.max(np.abs(want))
+
+
+def test_batch_of_loads_equals_each_load():
+    # harmonic_terms with a leading batch axis (several load frequencies, the worst-f_s
+    # search's batch) gives each load's own sum: the same formulas, broadcast
+    from footcheck.fe.closed_form import harmonic_terms
+
+    weights = np.array([[0.3, -1.2, 0.05, 0.7], [1.0, 0.0, -0.4, 0.2]])
+    ws = np.array([W * 0.9, W, W * 1.07])
+    batch = harmonic_terms(OMEGA, ZETA, AMP, ws, PHASE, weights)
+    t = np.linspace(0.0, 25.0, 1201)
+    grid = batch.on_grid(0.0, t[1], t.size)
+    own = batch.at(np.broadcast_to(t, (3, 2, t.size)))
+    assert grid.shape == own.shape == (3, 2, t.size)
+    for k, w in enumerate(ws):
+        want = ModalHarmonicResponse(OMEGA, ZETA, AMP, w, PHASE).combined_acceleration(t, weights)
+        scale = np.max(np.abs(want))
+        assert np.max(np.abs(batch.at(t)[k] - want)) <= 1e-12 * scale
+        assert np.max(np.abs(grid[k] - want)) <= 1e-12 * scale
+        assert np.max(np.abs(own[k] - want)) <= 1e-12 * scale

@@ -354,3 +354,37 @@ def test_output_grid_samples_every_mode_while_alive():
         assert np.diff(inside).max() <= 1.0 / (SAMPLES_PER_PERIOD * f) * (1 + 1e-12)
         union += alive * SAMPLES_PER_PERIOD * f
     assert t.size <= union
+
+
+@pytest.mark.parametrize(
+    "model, kw",
+    [
+        (BRIDGE, {}),
+        (BRIDGE, {"position": 4.0, "response_points": [4.0, 7.5]}),
+        (
+            BeamModel.uniform(
+                [20.0, 30.0], 2.05e11 * 0.02524986, 1103.0, ["pinned", "roller", "roller"]
+            ),
+            {"elements_per_span": 8, "damping": [0.01, 0.02]},
+        ),
+        (
+            BeamModel.uniform(
+                [6.0, 30.0, 6.0], 2.05e11 * 0.02524986, 1103.0, ["free", "pinned", "roller", "free"]
+            ),
+            {"elements_per_span": 8, "cutoff_hz": 26.4},
+        ),
+        (BRIDGE, {"startup": "ramp", "ramp_time": 0.8}),
+    ],
+    ids=["span", "two points", "two spans", "cantilevers", "ramp"],
+)
+def test_stationary_peaks_equal_each_stationary_response(model, kw):
+    # One call for many step frequencies, sampled on the grid of the highest load
+    # frequency of the batch (at least as fine as each record's own): both refine the same
+    # exact closed form, whose sampled peak the refinement leaves within ~1e-9 relative
+    # (footcheck.dynamics.peaks), so they agree to 1e-8.
+    from footcheck.fe.response import stationary_peaks
+
+    fs = np.array([1.6, 1.73, 1.8734, 1.9, 2.2])
+    got = stationary_peaks(model, LOAD, fs, **kw)
+    want = [stationary_response(model, LOAD, f, **kw).peak_acceleration for f in fs]
+    assert got == pytest.approx(want, rel=1e-8)

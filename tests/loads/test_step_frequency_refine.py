@@ -159,3 +159,35 @@ def test_vectorised_search_equals_scalar_search(f1):
     assert v_v == pytest.approx(v_s, rel=2e-5)
     assert fs_v == pytest.approx(fs_s, abs=2e-4)
     assert v_v == pytest.approx(one(fs_v), rel=1e-12)  # the value at the f_s returned
+
+
+@pytest.mark.parametrize("f1", [6.71, 3.78, 8.3, 2.7, 4.4, 4.35])
+def test_prefetch_changes_nothing_but_the_calls(f1):
+    # prefetch evaluates the candidates and Brent's opening steps in one call; the search
+    # then evaluates the same step frequencies as without it (same order, same values), so
+    # the result is identical and the scalar calls are the others.
+    from footcheck.loads.step_frequency import brent_opening
+
+    one, many = gsdf_response(f1)
+    modes = [(f1, ZETA, 1.0)]
+    plain = []
+    want = maximise_over_range(lambda f: plain.append(f) or one(f), f1, LOAD, modes=modes)
+    scalar, ahead = [], []
+
+    def batch(fs):
+        ahead.extend(fs.tolist())
+        return many(fs)
+
+    got = maximise_over_range(
+        lambda f: scalar.append(f) or one(f), f1, LOAD, modes=modes, prefetch=batch
+    )
+    assert got == want
+    assert set(scalar) <= set(plain)
+    assert set(plain) == set(scalar) | (set(ahead) & set(plain))
+    assert len(scalar) <= len(plain) - 3  # the candidates (>= 2 range ends + a crest) at least
+    # the opening points are Brent's own: on a crest both are evaluated without prefetch
+    lo, hi = LOAD.step_range
+    assert brent_opening(1.9, 1.88, 1.92, 1e-4) == pytest.approx(
+        [1.9 - 0.00764, 1.9 + 0.00764], abs=2e-5
+    )
+    assert brent_opening(hi, hi - 0.02, hi, 1e-4) == [hi - 1e-4]
