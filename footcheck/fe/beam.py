@@ -271,13 +271,20 @@ class BeamModel:
 
     def breakpoints(self) -> np.ndarray:
         """Coordinates (m) where properties may change: span ends, segment and mass limits."""
+        return self._breakpoints
+
+    @cached_property
+    def _breakpoints(self) -> np.ndarray:
+        """:meth:`breakpoints`, once per model (read-only: the fields are frozen)."""
         pts = [*self.span_ends]
         for g in self.segments:
             pts += [g.x_start, g.x_end]
         for d in self.distributed_masses:
             pts += [d.x_start, d.x_end]
         pts += [p.x for p in self.point_masses]
-        return _unique_points(np.asarray(pts, dtype=float))
+        out = _unique_points(np.asarray(pts, dtype=float))
+        out.setflags(write=False)
+        return out
 
 
 def _unique_points(x: np.ndarray) -> np.ndarray:
