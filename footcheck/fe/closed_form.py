@@ -293,5 +293,8 @@ class ExponentialSum:
         outer = np.exp((np.arange(n_blocks) * (block * step))[:, None] * mu_)  # (..., J, M)
         inner = np.exp((np.arange(block) * step)[:, None] * mu_)  # (..., B, M)
         x = d[..., :, None, :] * outer[..., None, :, :]  # (..., P, J, M)
-        out = (x @ np.swapaxes(inner, -1, -2)[..., None, :, :]).real  # (..., P, J, B)
+        # Re(x y) = Re x Re y - Im x Im y: one real product, no complex (..., P, J, B)
+        lhs = np.concatenate([x.real, -x.imag], axis=-1)  # (..., P, J, 2 M)
+        rhs = np.concatenate([inner.real, inner.imag], axis=-1)  # (..., B, 2 M)
+        out = lhs @ np.swapaxes(rhs, -1, -2)[..., None, :, :]  # (..., P, J, B)
         return out.reshape(coef.shape[:-1] + (n_blocks * block,))[..., :n]

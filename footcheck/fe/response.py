@@ -421,6 +421,26 @@ def _output_grid(
     return _merge_parts(_output_parts(freqs_hz, zeta, f_load, duration))[0]
 
 
+def _batch_pieces(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> list[np.ndarray]:
+    """Uniform pieces, in order and disjoint, of a grid with the samples per period of
+    :func:`_output_grid`: its pieces for the modes faster than the load over
+    ``[0, t_fast)`` (each finer than the load's), then the load's samples from ``t_fast``,
+    then the end point. Their concatenation is sorted: no merge."""
+    parts = _output_parts(freqs_hz, zeta, f_load, duration)
+    base, end, fast = parts[0], parts[1], parts[2:]
+    t_fast = max(
+        (
+            min(duration, float(steady_state_duration(z, 2 * math.pi * f)))
+            for f, z in zip(freqs_hz, zeta, strict=True)
+            if f > f_load
+        ),
+        default=0.0,
+    )
+    return [*fast, base[np.searchsorted(base, t_fast) :], end]
+
+
 def _sampled(record: _StationaryRecord, parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """The times of :func:`_output_grid` and ``record`` there, each uniform piece at once."""
     time, index = _merge_parts(parts)
@@ -537,9 +557,10 @@ def stationary_peaks(
     each step frequency, all evaluated together: the worst-f_s search's response.
 
     The same set-up, closed form and peak refinement, sampled on one grid for the whole
-    batch: :func:`_output_grid` for the highest load frequency of the batch, so that every
-    record is sampled at least as finely as its own grid would sample it (the grid rule is
-    a lower bound on the samples per period), and refined by
+    batch (:func:`_batch_pieces`: the rule of :func:`_output_grid` for the highest load
+    frequency of the batch, without the load's samples where a faster mode's are finer),
+    so that every record gets at least ``SAMPLES_PER_PERIOD`` samples per period of each
+    component alive (the rule's bound, as on its own grid), and refined by
     :func:`~footcheck.fe.peaks.refine_own_rows`. A peak therefore differs from
     ``stationary_response(...).peak_acceleration`` only by the refinement's error
     (~1e-9 relative, :mod:`footcheck.dynamics.peaks`), never by more than that: every value
@@ -579,15 +600,14 @@ def stationary_peaks(
     phi_r = shapes_at_points(s.basis, s.points)
     terms = harmonic_terms(s.basis.omega, s.zeta, np.outer(phi_p, amp), omg, phs, phi_r)
     f_load = float(omg.max()) / (2 * math.pi)
-    parts = _output_parts(s.basis.frequencies, s.zeta, f_load, duration)
-    time, index = _merge_parts(parts)
+    pieces = _batch_pieces(s.basis.frequencies, s.zeta, f_load, duration)
+    time = np.concatenate(pieces)
     values = [
         terms.on_grid(float(p[0]), float(p[1] - p[0]), p.size) if p.size > 1 else terms.at(p)
-        for p in parts
+        for p in pieces
+        if p.size
     ]
     grid = np.concatenate(values, axis=-1)  # (F, P, n_t)
-    if index is not None:
-        grid = grid[..., index]
     n_points = len(s.points)
     rows = grid.reshape(fs.size * n_points, -1)
 
