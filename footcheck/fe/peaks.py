@@ -14,7 +14,12 @@ from collections.abc import Callable
 
 import numpy as np
 
-from footcheck.dynamics.peaks import candidate_brackets, parabolic_vertex, vertex_times
+from footcheck.dynamics.peaks import (
+    candidate_brackets,
+    parabolic_vertex,
+    refine_peak,
+    vertex_times,
+)
 
 
 def refine_rows(
@@ -30,6 +35,9 @@ def refine_rows(
 
     ``fun(times)`` returns shape (n_points, len(times)). Returns two arrays (n_points,).
     """
+    if y.shape[0] == 1:  # one point (the usual case): refine_peak itself, less bookkeeping
+        v, when = refine_peak(lambda x: fun(x)[0], t, y[0], n_candidates=n_candidates, n_sub=n_sub)
+        return np.array([v]), np.array([when])
     a = np.abs(y)
     n_rows = a.shape[0]
     k = np.argmax(a, axis=1)
