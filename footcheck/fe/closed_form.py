@@ -278,9 +278,9 @@ class ExponentialSum:
 
         Each term is ``D_pm rho_m^k`` with ``D_pm = K_pm exp(mu_m (start - ref_m))`` and
         ``rho_m = exp(mu_m step)``; writing ``k = j B + i`` (``B ~ sqrt(n)``),
-        ``rho^k = rho^(j B) rho^i``, so the sum is one complex matrix product
-        ``(D rho^(j B)) @ (rho^i)^T`` per point and ``M (n / B + B)`` exponentials in all
-        instead of ``M n``.
+        ``rho^k = rho^(j B) rho^i``, so the sum is the real part of one matrix product
+        ``(D rho^(j B)) @ (rho^i)^T`` per point (taken as one real product) and
+        ``M (n / B + B)`` exponentials in all instead of ``M n``.
         """
         n = int(n)
         coef, mu = self.coefficients, self.exponents
