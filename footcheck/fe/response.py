@@ -65,10 +65,10 @@ from footcheck.capabilities import LoadCase
 from footcheck.dynamics.damping import ModeDamping
 from footcheck.dynamics.sdof import steady_state_duration
 from footcheck.fe.beam import BeamModel, FeSystem, assemble, mesh_beam
-from footcheck.fe.closed_form import ModalHarmonicResponse
+from footcheck.fe.closed_form import ModalHarmonicResponse, harmonic_terms
 from footcheck.fe.hermite_hold import FORCE_TOLERANCE, HermiteHold, hold_time_step
 from footcheck.fe.modal import ModalBasis, default_cutoff_hz, modal_analysis
-from footcheck.fe.peaks import refine_rows
+from footcheck.fe.peaks import refine_own_rows, refine_rows
 from footcheck.fe.walking_force import free_end_fades, walker_modal_loads, walker_speed
 from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time
 
@@ -313,49 +313,98 @@ def result_from_record(
     )
 
 
-def _stationary_acceleration(
-    omega: np.ndarray,
-    zeta: np.ndarray,
-    phi_p: np.ndarray,
-    phi_r: np.ndarray,
-    amp: np.ndarray,
-    omg: np.ndarray,
-    phs: np.ndarray,
-    startup: str,
-    ramp_time: float,
-) -> Callable[[np.ndarray], np.ndarray]:
+class _StationaryRecord:
     """``t -> a(x_r, t)`` (n_points, len(t)) of the walker on the spot, every mode at once
-    (:class:`~footcheck.fe.closed_form.ModalHarmonicResponse`, unit modal mass).
+    (:class:`~footcheck.fe.closed_form.ModalHarmonicResponse`, unit modal mass), and the
+    same on a uniform grid (:meth:`on_uniform`, the record's samples).
 
     Mode ``n`` is loaded by ``phi_n(x_p) F(t)``. With ``startup="ramp"`` the load is
     ``r(t) F(t)`` up to ``T_r``: ``r F = F/2 - (F/2) cos(pi t / T_r)``, a sum of harmonics
     (``cos(W t + p) cos(w t) = [cos((W+w)t+p) + cos((W-w)t+p)]/2``), integrated exactly from
     rest; after ``T_r`` the response to ``F`` continues from the state at ``T_r``.
     """
-    force = np.outer(phi_p, amp)  # (n_modes, n_harmonics)
-    if startup != "ramp":
-        whole = ModalHarmonicResponse(omega, zeta, force, omg, phs)
-        return lambda t: whole.combined_acceleration(t, phi_r)
-    w_m = math.pi / ramp_time
-    first = ModalHarmonicResponse(
-        omega,
-        zeta,
-        np.concatenate([0.5 * force, -0.25 * force, -0.25 * force], axis=1),
-        np.concatenate([omg, omg + w_m, omg - w_m]),
-        np.concatenate([phs, phs, phs]),
-    )
-    x, v, _ = first.state(np.array([ramp_time]))
-    second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
 
-    def acc(t: np.ndarray) -> np.ndarray:
-        t = np.asarray(t, dtype=float)
-        early = t < ramp_time
-        q = np.empty((t.size, omega.size))
-        q[early] = first.acceleration(t[early])
-        q[~early] = second.acceleration(t[~early])
-        return phi_r @ q.T
+    def __init__(
+        self,
+        omega: np.ndarray,
+        zeta: np.ndarray,
+        phi_p: np.ndarray,
+        phi_r: np.ndarray,
+        amp: np.ndarray,
+        omg: np.ndarray,
+        phs: np.ndarray,
+        startup: str,
+        ramp_time: float,
+    ):
+        force = np.outer(phi_p, amp)  # (n_modes, n_harmonics)
+        self.ramp_time = ramp_time if startup == "ramp" else None
+        if self.ramp_time is None:
+            self.early = None
+            self.late = ModalHarmonicResponse(omega, zeta, force, omg, phs).terms(phi_r)
+            return
+        w_m = math.pi / ramp_time
+        first = ModalHarmonicResponse(
+            omega,
+            zeta,
+            np.concatenate([0.5 * force, -0.25 * force, -0.25 * force], axis=1),
+            np.concatenate([omg, omg + w_m, omg - w_m]),
+            np.concatenate([phs, phs, phs]),
+        )
+        x, v, _ = first.state(np.array([ramp_time]))
+        second = ModalHarmonicResponse(omega, zeta, force, omg, phs, ramp_time, x[0], v[0])
+        self.early, self.late = first.terms(phi_r), second.terms(phi_r)
 
-    return acc
+    def __call__(self, t: np.ndarray) -> np.ndarray:
+        if self.early is None:
+            return self.late.at(t)
+        t = np.asarray(t, dtype=float).ravel()
+        early = t < self.ramp_time
+        out = np.empty((self.late.coefficients.shape[0], t.size))
+        out[:, early] = self.early.at(t[early])
+        out[:, ~early] = self.late.at(t[~early])
+        return out
+
+    def on_uniform(self, t: np.ndarray) -> np.ndarray:
+        """``self(t)`` for uniformly spaced ``t`` (an ``np.arange``), by
+        :meth:`~footcheck.fe.closed_form.ExponentialSum.on_grid`: equal to round-off,
+        without one complex exponential per sample and term."""
+        n = t.size
+        if n < 2:
+            return self(t)
+        step = float(t[1] - t[0])
+        k = 0 if self.early is None else int(np.searchsorted(t, self.ramp_time))
+        parts = [] if k == 0 else [self.early.on_grid(float(t[0]), step, k)]
+        if k < n:
+            parts.append(self.late.on_grid(float(t[k]), step, n - k))
+        return parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
+
+
+def _output_parts(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> list[np.ndarray]:
+    """The uniformly spaced pieces (and the end point) whose union is :func:`_output_grid`."""
+    base = np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load))
+    parts = [base, np.array([duration])]
+    fast = [
+        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
+        for f, z in zip(freqs_hz, zeta, strict=True)
+        if f > f_load
+    ]
+    start = 0.0
+    for end in sorted({t for t, _ in fast}):
+        f_top = max(f for t, f in fast if t >= end)  # alive over [start, end)
+        parts.append(np.arange(start, end, 1.0 / (SAMPLES_PER_PERIOD * f_top)))
+        start = end
+    return parts
+
+
+def _merge_parts(parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray | None]:
+    """The sorted union of the times ``parts`` and, when it is not simply their
+    concatenation, the index of each of its times in that concatenation (None)."""
+    base, end = parts[0], parts[1]
+    if len(parts) == 2 and (base.size == 0 or base[-1] < end[0]):
+        return np.concatenate(parts), None  # already sorted and distinct
+    return np.unique(np.concatenate(parts), return_index=True)
 
 
 def _output_grid(
@@ -369,21 +418,34 @@ def _output_grid(
     mode alive there, so modes of nearly equal frequency (a multi-span bridge's band) share
     one set of samples instead of one each.
     """
-    base = np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load))
-    parts = [base, [duration]]
-    fast = [
-        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
-        for f, z in zip(freqs_hz, zeta, strict=True)
-        if f > f_load
-    ]
-    if not fast and base.size and base[-1] < duration:
-        return np.append(base, duration)  # np.unique of the two parts: already sorted
-    start = 0.0
-    for end in sorted({t for t, _ in fast}):
-        f_top = max(f for t, f in fast if t >= end)  # alive over [start, end)
-        parts.append(np.arange(start, end, 1.0 / (SAMPLES_PER_PERIOD * f_top)))
-        start = end
-    return np.unique(np.concatenate(parts))
+    return _merge_parts(_output_parts(freqs_hz, zeta, f_load, duration))[0]
+
+
+def _batch_pieces(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> list[np.ndarray]:
+    """Uniform pieces, in order and disjoint, of a grid with the samples per period of
+    :func:`_output_grid`: its pieces for the modes faster than the load over
+    ``[0, t_fast)`` (each finer than the load's), then the load's samples from ``t_fast``,
+    then the end point. Their concatenation is sorted: no merge."""
+    parts = _output_parts(freqs_hz, zeta, f_load, duration)
+    base, end, fast = parts[0], parts[1], parts[2:]
+    t_fast = max(
+        (
+            min(duration, float(steady_state_duration(z, 2 * math.pi * f)))
+            for f, z in zip(freqs_hz, zeta, strict=True)
+            if f > f_load
+        ),
+        default=0.0,
+    )
+    return [*fast, base[np.searchsorted(base, t_fast) :], end]
+
+
+def _sampled(record: _StationaryRecord, parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The times of :func:`_output_grid` and ``record`` there, each uniform piece at once."""
+    time, index = _merge_parts(parts)
+    values = np.concatenate([record.on_uniform(p) for p in parts], axis=1)
+    return time, values if index is None else values[:, index]
 
 
 def stationary_response(
@@ -456,24 +518,104 @@ def stationary_response(
         raise ValueError(f"ramp_time must lie in (0, duration = {duration} s), got {ramp_time}")
     phi_p = shapes_at_points(s.basis, (xp,))[0]
     phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes)
-    acc = _stationary_acceleration(
-        s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time
-    )
+    acc = _StationaryRecord(s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time)
 
-    f_load = max(omg) / (2 * math.pi)
-    time = _output_grid(s.basis.frequencies, s.zeta, f_load, duration)
+    f_load = float(omg.max()) / (2 * math.pi)
+    time, grid = _sampled(acc, _output_parts(s.basis.frequencies, s.zeta, f_load, duration))
     return result_from_record(
         LoadCase.STATIONARY,
         s,
         time,
         acc,
-        acc(time),
+        grid,
         integrator="closed-form",
         dt=1.0 / (SAMPLES_PER_PERIOD * f_load),
         startup=startup,
         step_frequency=float(step_frequency),
         load_position=xp,
     )
+
+
+def stationary_peaks(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequencies: Sequence[float] | np.ndarray,
+    *,
+    position: float | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    duration: float | None = None,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> np.ndarray:
+    """Peak ``|a|`` (largest over the response points) of :func:`stationary_response` at
+    each step frequency, all evaluated together: the worst-f_s search's response.
+
+    The same set-up, closed form and peak refinement, sampled on one grid for the whole
+    batch (:func:`_batch_pieces`: the rule of :func:`_output_grid` for the highest load
+    frequency of the batch, without the load's samples where a faster mode's are finer),
+    so that every record gets at least ``SAMPLES_PER_PERIOD`` samples per period of each
+    component alive (the rule's bound, as on its own grid), and refined by
+    :func:`~footcheck.fe.peaks.refine_own_rows`. A peak therefore differs from
+    ``stationary_response(...).peak_acceleration`` only by the refinement's error
+    (~1e-9 relative, :mod:`footcheck.dynamics.peaks`), never by more than that: every value
+    is ``|a|`` at an actual time. ``startup="ramp"`` evaluates one
+    :func:`stationary_response` per step frequency.
+    """
+    fs = np.asarray(step_frequencies, dtype=float).ravel()
+    kw = dict(
+        position=position, response_points=response_points, damping=damping,
+        duration=duration, startup=startup, ramp_time=ramp_time,
+        elements_per_span=elements_per_span, max_element_length=max_element_length,
+        mass_matrix=mass_matrix, n_modes=n_modes, cutoff_hz=cutoff_hz,
+    )  # fmt: skip
+    if startup == "ramp" or fs.size == 0:
+        return np.array([stationary_response(model, load, f, **kw).peak_acceleration for f in fs])
+    if response_points is None and position is not None:
+        response_points = position
+    s = prepare(
+        model,
+        load,
+        response_points,
+        [] if position is None else [position],
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    xp = s.points[0] if position is None else float(position)
+    amp, _, phs = load.components(1.0)
+    omg = np.array([load.components(float(f))[1] for f in fs])  # (F, J)
+    if duration is None:
+        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
+    phi_p = shapes_at_points(s.basis, (xp,))[0]
+    phi_r = shapes_at_points(s.basis, s.points)
+    terms = harmonic_terms(s.basis.omega, s.zeta, np.outer(phi_p, amp), omg, phs, phi_r)
+    f_load = float(omg.max()) / (2 * math.pi)
+    pieces = _batch_pieces(s.basis.frequencies, s.zeta, f_load, duration)
+    time = np.concatenate(pieces)
+    values = [
+        terms.on_grid(float(p[0]), float(p[1] - p[0]), p.size) if p.size > 1 else terms.at(p)
+        for p in pieces
+        if p.size
+    ]
+    grid = np.concatenate(values, axis=-1)  # (F, P, n_t)
+    n_points = len(s.points)
+    rows = grid.reshape(fs.size * n_points, -1)
+
+    def fun(t_rows: np.ndarray) -> np.ndarray:
+        return terms.at(t_rows.reshape(fs.size, n_points, -1)).reshape(t_rows.shape)
+
+    peaks, _ = refine_own_rows(fun, time, rows)
+    return peaks.reshape(fs.size, n_points).max(axis=1)
 
 
 def moving_response(
@@ -755,10 +897,11 @@ def screen_modes(
         n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )
-    phi_r = s.basis.shape_at(np.array(s.points))  # (n_points, n_modes)
+    phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes), shared with responses
     if case == LoadCase.STATIONARY:
         xp = s.points[0] if position is None else float(position)
-        weights = phi_r * s.basis.shape_at(xp)[0]  # signed: the screen adds them coherently
+        # signed: the screen adds them coherently
+        weights = phi_r * shapes_at_points(s.basis, (xp,))[0]
     else:
         reach = np.abs(s.basis.full_shapes[0::2]).max(axis=0)  # deflection DOFs at the nodes
         weights = np.abs(phi_r) * reach
