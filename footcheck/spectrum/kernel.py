@@ -90,16 +90,23 @@ def acceleration_derivatives(
     ``Re(c e^{iwt})``, ``Re(i w c e^{iwt})``, ``Re(-w^2 c e^{iwt})`` in real arithmetic.
     ``t`` may carry leading axes (several times per item): ``t`` (..., n), ``c, w`` (n, k).
     """
-    ph = w * t[..., None]
-    cs, sn = np.cos(ph), np.sin(ph)
-    er = c.real * cs - c.imag * sn
-    ei = c.real * sn + c.imag * cs
+    # one component at a time on (..., n) arrays; the sums in the order of a sum over k
+    cr, ci, w2 = c.real.T, c.imag.T, (w * w).T
+    for k, wk in enumerate(w.T):
+        ph = wk * t
+        cs, sn = np.cos(ph), np.sin(ph)
+        er = cr[k] * cs - ci[k] * sn
+        wei = wk * (cr[k] * sn + ci[k] * cs)
+        w2er = w2[k] * er
+        if k == 0:
+            s0, s1, s2 = er, wei, w2er
+        else:
+            s0 += er
+            s1 += wei
+            s2 += w2er
     h = b * np.exp(lam * t)
     lh = lam * h
-    a0 = er.sum(axis=-1) + h.real
-    a1 = lh.real - (w * ei).sum(axis=-1)
-    a2 = (lam * lh).real - (w * w * er).sum(axis=-1)
-    return a0, a1, a2
+    return s0 + h.real, lh.real - s1, (lam * lh).real - s2
 
 
 def polish(
@@ -193,12 +200,14 @@ def _slow_extreme(p, amp, beta, q, phi, n_max):
 
 def _top_local_maxima(v: np.ndarray, k: int) -> list[np.ndarray]:
     """Column indices of the ``k`` largest local maxima (cyclic) of each row of ``v``."""
+    top = np.argmax(v, axis=1)
+    if k == 1:  # the largest sample is the largest local maximum
+        return [top]
     left, right = np.roll(v, 1, axis=1), np.roll(v, -1, axis=1)
     lm = np.where((v >= left) & (v >= right), v, -np.inf)
     k = min(k, v.shape[1])
     idx = np.argpartition(-lm, k - 1, axis=1)[:, :k]
     # a row with fewer than k local maxima repeats its global maximum
-    top = np.argmax(v, axis=1)
     ok = np.take_along_axis(lm, idx, axis=1) > -np.inf
     return [np.where(ok[:, r], idx[:, r], top) for r in range(k)]
 
