@@ -58,6 +58,11 @@ ANCHOR_MAX_EVERY = 128
 VERTEX_GAIN = 1e-5
 #: predictions of the two neighbours closer than this (Hz) are taken as one crest
 WARM_SAME = 0.005
+#: the warm points every ANCHOR_SPACING / MID_SPLIT (every 4th of the default grid, at
+#: most 0.04 Hz apart) are searched with every coarse candidate; a point between two of
+#: them that agree on one crest checks only the range ends and the resonances f / i
+#: (and is not zoomed at a range end where both neighbours settled on that end)
+MID_SPLIT = 8
 #: steps the final polish of a warm point may walk towards a crest further out
 WARM_EXPAND = 8
 #: grid points from which the default is two threads: below, the GIL hand-over between
@@ -282,6 +287,8 @@ def warm_step_frequency(
     step_tolerance: float = 1e-3,
     coarse_step: float = COARSE_STEP,
     bracket_gap: float = 0.1,
+    agreed: np.ndarray | None = None,
+    settled: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Worst step frequency of every point, started from its neighbours' worst ones.
 
@@ -295,6 +302,11 @@ def warm_step_frequency(
     is zoomed from the grid spacing where it beats the start or is within
     ``bracket_gap`` of the best (another crest: the runner-up of the search from
     scratch).
+
+    Where ``agreed`` (per point; both neighbours on one crest, close by) only the range
+    ends and the resonances ``f / i`` are coarse candidates, and where ``settled`` (both
+    neighbours' worst step frequency the same range end) a start at that end is not
+    zoomed.
     """
     n_pts = frequency.size
     rows = np.arange(n_pts)
@@ -305,6 +317,11 @@ def warm_step_frequency(
     xw, floor = warm[rows, kw], wv[rows, kw]
     # a candidate that is a warm start (a range end, mostly) is known already
     fresh &= ~np.any(cand[:, :, None] == warm[:, None, :], axis=2)
+    if agreed is not None:
+        n_grid = cand.shape[1] - len(load.harmonics)
+        ends_and_resonances = np.ones(cand.shape[1], dtype=bool)
+        ends_and_resonances[1 : n_grid - 1] = False
+        fresh &= ends_and_resonances[None, :] | ~agreed[:, None]
     val, c = _try(evaluate, cand, floor, rows, fresh)
     # candidates on the warm start's crest, and the best one elsewhere
     near = np.abs(cand - xw[:, None]) <= 0.25 * h_grid
@@ -322,7 +339,10 @@ def warm_step_frequency(
     # a crest at a range end is zoomed here as in the search from scratch (no parabola
     # through an end; a detuned start-up overshoot can rise again within a grid
     # spacing); an inner one is walked to and refined by final_polish
-    end = np.flatnonzero((best[0] <= lo) | (best[0] >= hi))
+    at_end = (best[0] <= lo) | (best[0] >= hi)
+    if settled is not None:
+        at_end &= ~(settled & (best[0] == xw))
+    end = np.flatnonzero(at_end)
     x0, v0 = best[0][end], best[1][end]
     _zoom(evaluate, load, end, x0, v0, best, h_grid, step_tolerance)
     # another crest: zoomed from the grid spacing where it beats or comes close
@@ -388,6 +408,7 @@ def final_polish(
     load: WalkingLoad,
     spacing: float,
     walk: int = 0,
+    probe: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The final ordinate at each worst step frequency, with a parabolic refinement.
 
@@ -396,7 +417,9 @@ def final_polish(
     parabola is concave and inner. Where a side is above the centre, the centre moves
     there, up to ``walk`` times (the crest lies further out). At a range end (zoomed by
     the search) only the centre is evaluated. The result is the largest of all values
-    (each an actual ``|a(t)|``), ``final`` at the centre and the vertex.
+    (each an actual ``|a(t)|``), ``final`` at the centre and the vertex. Where ``probe``
+    (a range end not zoomed by the search) the inner side is evaluated and walked to as
+    well.
     """
     lo, hi = load.step_range
     rows = np.arange(fs.size)
@@ -405,6 +428,8 @@ def final_polish(
     trial = np.clip(x[:, None] + np.array([-spacing, spacing]), lo, hi)
     # a range end was zoomed by the search: no sides there
     inside = (x > lo) & (x < hi)
+    if probe is not None:
+        inside |= probe
     v, c = _try(side, trial, -np.inf, rows, (trial != x[:, None]) & inside[:, None])
     moved = np.zeros(fs.size, dtype=bool)
     for _ in range(walk):
@@ -522,13 +547,35 @@ def spectrum_on_grid(
         final = evaluator(part, samples_per_cycle, 3)
         if rule == "worst":
             search_eval = evaluator(part, search_samples_per_cycle, 1)
-            if warm:  # a point between anchors
+            if stage:  # a point between anchors
+                lo, hi = load.step_range
+                # predictions from the anchors; at stage 2 from the closer points of stage
+                # 1 where both are on one crest that is followed (then with fewer coarse
+                # candidates), else from the anchors as at stage 1
+                w, _, _ = warm_of(part, every)
+                agreed = settled = None
+                if stage == 2:
+                    w_mid, agreed, settled = warm_of(part, every_mid)
+                    w = np.where(agreed[:, None], w_mid, w)
                 fs, peak, _ = warm_step_frequency(
-                    search_eval, freq[part], load, warm_of(part), step_tolerance=step_tolerance
+                    search_eval,
+                    freq[part],
+                    load,
+                    w,
+                    step_tolerance=step_tolerance,
+                    agreed=agreed,
+                    settled=settled,
                 )
                 side = evaluator(part, search_samples_per_cycle, 3)
                 fs, peak, _ = final_polish(
-                    final, side, fs, peak, load, 2.0 * step_tolerance, walk=WARM_EXPAND
+                    final,
+                    side,
+                    fs,
+                    peak,
+                    load,
+                    2.0 * step_tolerance,
+                    walk=WARM_EXPAND,
+                    probe=None if settled is None else settled & ((fs <= lo) | (fs >= hi)),
                 )
             else:  # searched from scratch
                 fs, peak, _ = worst_step_frequency(
@@ -542,11 +589,12 @@ def spectrum_on_grid(
             peak, _, _ = final(np.arange(part.size), fs)
         return fs, peak, governing_harmonic(freq[part], fs, load)
 
-    def warm_of(part: np.ndarray) -> np.ndarray:
-        # the anchors either side of each point, on its own damping ratio
+    def warm_of(part: np.ndarray, gap: int):
+        # the points solved `gap` apart either side of each point, on its own damping
+        # ratio: the anchors (gap = every) or the points of stage 1 (every_mid)
         j = part % n_f
-        left = part - j % every
-        right = np.minimum(left + every, part - j + n_f - 1)
+        left = part - j % gap
+        right = np.minimum(left + gap, part - j + n_f - 1)
         nb = np.stack([left, right], axis=1)
         w = warm_predictions(freq[part], fs_all[nb], freq[nb], load)
         # on one crest (within WARM_SAME Hz): one prediction, interpolated between them
@@ -555,19 +603,35 @@ def spectrum_on_grid(
         lam = np.clip((freq[part] - freq[left]) / span, 0.0, 1.0)
         w[:, 0] = np.where(same, w[:, 0] + lam * (w[:, 1] - w[:, 0]), w[:, 0])
         w[:, 1] = np.where(same, np.nan, w[:, 1])
-        return w
+        lo, hi = load.step_range
+        fs_nb = fs_all[nb]
+        at_end = (fs_nb <= lo) | (fs_nb >= hi)
+        settled = (fs_nb[:, 0] == fs_nb[:, 1]) & at_end[:, 0]
+        # a crest that moves with f as f / i (within zeta f of a resonance) or stays at a
+        # range end is followed; a detuned start-up crest (it moves otherwise, and others
+        # rise near it) is searched with every coarse candidate
+        resonant = np.min(np.abs(orders * fs_nb[:, :, None] - freq[nb][:, :, None]), axis=2)
+        resonant = resonant <= zeta_of[nb] * freq[nb]
+        agreed = same & np.all(resonant | at_end, axis=1)
+        return w, agreed, settled
 
     j_all = np.arange(n_pts) % n_f
+    zeta_of = np.repeat(z, n_f)
+    orders = np.array([h.order for h in load.harmonics], dtype=float)
     step = float(np.median(np.diff(f))) if n_f > 1 else ANCHOR_SPACING
     every = int(np.clip(round(ANCHOR_SPACING / step), 1, ANCHOR_MAX_EVERY))
+    every_mid = max(1, every // MID_SPLIT)
     anchor = np.ones(n_pts, dtype=bool)
+    mid = anchor
     if rule == "worst" and search == "warm":
         anchor = (j_all % every == 0) | (j_all == n_f - 1)
-    warm = False  # the anchors first, then the points between them
-    for idx in (np.flatnonzero(anchor), np.flatnonzero(~anchor)):
+        mid = anchor | (j_all % every_mid == 0)
+    # the anchors first (stage 0), then the points every `every_mid` (1), then the rest (2)
+    stages = (np.flatnonzero(anchor), np.flatnonzero(mid & ~anchor), np.flatnonzero(~mid))
+    for k, idx in enumerate(stages):
+        stage = k  # read by solve_chunk and warm_of
         for part, (fs, peak, harm) in _spread(solve, idx, workers) if idx.size else ():
             fs_all[part], peak_all[part], harm_all[part] = fs, peak, harm
-        warm = True
     shape = (z.size, f.size)
     return PseudoForceSpectrum(
         frequencies=f,
