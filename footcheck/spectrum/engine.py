@@ -556,7 +556,7 @@ def spectrum_on_grid(
                 agreed = settled = None
                 if stage == 2:
                     w_mid, agreed, settled = warm_of(part, every_mid)
-                    w = np.where(agreed[:, None], w_mid, w)
+                    w = np.where((agreed | settled)[:, None], w_mid, w)
                 fs, peak, _ = warm_step_frequency(
                     search_eval,
                     freq[part],
@@ -612,7 +612,7 @@ def spectrum_on_grid(
         # rise near it) is searched with every coarse candidate
         resonant = np.min(np.abs(orders * fs_nb[:, :, None] - freq[nb][:, :, None]), axis=2)
         resonant = resonant <= zeta_of[nb] * freq[nb]
-        agreed = same & np.all(resonant | at_end, axis=1)
+        agreed = same & np.all(resonant & ~at_end, axis=1)
         return w, agreed, settled
 
     j_all = np.arange(n_pts) % n_f
