@@ -63,6 +63,9 @@ WARM_SAME = 0.005
 #: them that agree on one crest checks only the range ends and the resonances f / i
 #: (and is not zoomed at a range end where both neighbours settled on that end)
 MID_SPLIT = 8
+#: ... and between two that settled on one range end, the grid within this of that end
+#: (Hz; the detuned start-up crests of the default grid lie within 0.06 Hz of an end)
+SETTLED_REACH = 0.1
 #: steps the final polish of a warm point may walk towards a crest further out
 WARM_EXPAND = 8
 #: grid points from which the default is two threads: below, the GIL hand-over between
@@ -303,10 +306,11 @@ def warm_step_frequency(
     ``bracket_gap`` of the best (another crest: the runner-up of the search from
     scratch).
 
-    Where ``agreed`` (per point; both neighbours on one crest, close by) only the range
-    ends and the resonances ``f / i`` are coarse candidates, and where ``settled`` (both
-    neighbours' worst step frequency the same range end) a start at that end is not
-    zoomed.
+    Where ``agreed`` (per point; both neighbours on one resonance crest, close by) only
+    the range ends and the resonances ``f / i`` are coarse candidates. Where ``settled``
+    (both neighbours' worst step frequency the same range end) those and the grid within
+    ``SETTLED_REACH`` of that end are, and a start at that end is not zoomed (the final
+    polish probes its inner side).
     """
     n_pts = frequency.size
     rows = np.arange(n_pts)
@@ -318,10 +322,15 @@ def warm_step_frequency(
     # a candidate that is a warm start (a range end, mostly) is known already
     fresh &= ~np.any(cand[:, :, None] == warm[:, None, :], axis=2)
     if agreed is not None:
+        lo, hi = load.step_range
         n_grid = cand.shape[1] - len(load.harmonics)
         ends_and_resonances = np.ones(cand.shape[1], dtype=bool)
         ends_and_resonances[1 : n_grid - 1] = False
-        fresh &= ends_and_resonances[None, :] | ~agreed[:, None]
+        keep = ends_and_resonances[None, :] | ~(agreed | settled)[:, None]
+        # a settled end: a detuned start-up crest can rise next to it
+        end = np.where(xw <= lo, lo, hi)[:, None]
+        keep |= settled[:, None] & (np.abs(cand - end) <= SETTLED_REACH + 1e-9)
+        fresh &= keep
     val, c = _try(evaluate, cand, floor, rows, fresh)
     # candidates on the warm start's crest, and the best one elsewhere
     near = np.abs(cand - xw[:, None]) <= 0.25 * h_grid
