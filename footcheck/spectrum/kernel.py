@@ -203,13 +203,20 @@ def _top_local_maxima(v: np.ndarray, k: int) -> list[np.ndarray]:
     top = np.argmax(v, axis=1)
     if k == 1:  # the largest sample is the largest local maximum
         return [top]
-    left, right = np.roll(v, 1, axis=1), np.roll(v, -1, axis=1)
-    lm = np.where((v >= left) & (v >= right), v, -np.inf)
-    k = min(k, v.shape[1])
-    idx = np.argpartition(-lm, k - 1, axis=1)[:, :k]
-    # a row with fewer than k local maxima repeats its global maximum
-    ok = np.take_along_axis(lm, idx, axis=1) > -np.inf
-    return [np.where(ok[:, r], idx[:, r], top) for r in range(k)]
+    # local maxima (cyclic): not below either neighbour
+    lm = v.copy()
+    lm[:, 1:][v[:, 1:] < v[:, :-1]] = -np.inf
+    lm[:, 0][v[:, 0] < v[:, -1]] = -np.inf
+    lm[:, :-1][v[:, :-1] < v[:, 1:]] = -np.inf
+    lm[:, -1][v[:, -1] < v[:, 0]] = -np.inf
+    # the k largest, one at a time; a row with fewer than k repeats its global maximum
+    rows = np.arange(v.shape[0])
+    out = []
+    for _ in range(min(k, v.shape[1])):
+        j = np.argmax(lm, axis=1)
+        out.append(np.where(lm[rows, j] > -np.inf, j, top))
+        lm[rows, j] = -np.inf
+    return out
 
 
 def periodic_peak(
