@@ -445,7 +445,10 @@ def _polished(best, best_n, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_p
         for dn in (-1.0, 0.0, 1.0):
             nj = np.clip(best_n[rows, jj] + dn, 0.0, n_max[rows, jj])
             t0.append((nj + u[jj]) * tau)
-    polished = polish(np.stack(t0), c, w, bcoef, lam, tau / m, duration)  # (3 n_polish, n)
+    # and the window's end: a crest just before T can lie in a period whose sample at
+    # the crest's phase is after T (the phase's last period is one earlier)
+    t0.append(np.where(np.isfinite(duration), duration, t0[0]))
+    polished = polish(np.stack(t0), c, w, bcoef, lam, tau / m, duration)  # (3 n_polish + 1, n)
     return np.maximum(peak, polished.max(axis=0))
 
 

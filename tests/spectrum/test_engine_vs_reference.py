@@ -82,6 +82,26 @@ def test_kernel_peak_matches_dense_time_history():
         assert peak[k] == pytest.approx(ref, rel=1e-4)
 
 
+def test_kernel_peak_at_a_crest_just_before_the_window_end():
+    # f = 4.39 Hz, zeta = 5 %, f_s = 2.2 Hz (a point of the default spectrum): the
+    # response still grows at T = ln(1000) / (zeta omega) = 5.009 s and its largest crest
+    # is 0.6 ms before T, in a period whose sample at that phase lies after T. Reference:
+    # the closed form sampled every 5 us (error <= sup|a''| dt^2 / 8 ~ (omega dt)^2 / 8
+    # of the peak = 2e-9)
+    f, zeta, fs = 4.39, 0.05, 2.2
+    orders, force = load_arrays(murray_table2())
+    omega, z, s = np.array([2 * math.pi * f]), np.array([zeta]), np.array([fs])
+    dur = steady_state_duration(z, omega)
+    w = 2 * math.pi * fs * orders[None, :]
+    c, b, lam = modal_coefficients(omega, z, w, force)
+    t = np.linspace(0.0, dur[0], 1_000_001)
+    a = np.real(b[0] * np.exp(lam[0] * t))
+    for ck, wk in zip(c[0], w[0], strict=True):
+        a += np.real(ck * np.exp(1j * wk * t))
+    peak, _, _ = periodic_peak(omega, z, s, dur, orders, force)
+    assert peak[0] == pytest.approx(np.abs(a).max(), rel=1e-7)
+
+
 @pytest.mark.parametrize(("span", "f", "zeta"), [(30.0, 3.7809, 0.01), (15.0, 6.7092, 0.01)])
 def test_moving_engine_matches_reference(span, f, zeta):
     sp = moving_pseudo_force_spectrum(span, [f], [zeta])

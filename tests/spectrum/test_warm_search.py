@@ -87,3 +87,35 @@ def test_result_does_not_depend_on_the_thread_count():
     two = pseudo_force_spectrum(f, (0.005, 0.02), workers=2)
     np.testing.assert_array_equal(one.pseudo_force, two.pseudo_force)
     np.testing.assert_array_equal(one.step_frequency, two.step_frequency)
+
+
+@pytest.mark.parametrize(
+    ("f0", "zeta"),
+    [
+        (1.000, 0.005),  # detuned start-up crests below the range (a comb of them)
+        (3.600, 0.01),  # the second-harmonic resonance crest, followed as f / 2
+        (4.340, 0.02),  # the second harmonic leaving the range at 2.2 Hz
+        (6.540, 0.005),  # third harmonic at the range end, fourth resonant
+        (9.550, 0.02),  # start-up crests that leave the 2.2 Hz end and return
+    ],
+)
+def test_warm_search_on_fine_grids(f0, zeta):
+    # 0.001 Hz steps (the --f-step 0.001 grid): anchors 0.128 Hz apart, the points every
+    # 0.016 Hz between them with every coarse candidate, the rest between two of those
+    # that follow one resonance crest or settled on one range end with fewer candidates
+    f = np.round(f0 + 0.001 * np.arange(129), 3)
+    warm = pseudo_force_spectrum(f, [zeta])
+    ref = pseudo_force_spectrum(f, [zeta], search="exhaustive")
+    np.testing.assert_allclose(warm.pseudo_force, ref.pseudo_force, rtol=TOL)
+
+
+@pytest.mark.parametrize("zeta", [0.005, 0.01, 0.02])
+def test_warm_search_where_crests_leave_a_range_end(zeta):
+    # 1.00-1.32 Hz by 0.01 Hz: between anchors 0.32 Hz apart the points 0.04 Hz apart
+    # are searched with every coarse candidate; below 1.1 Hz a detuned start-up crest
+    # leaves the 1.6 Hz end and returns to it, so neighbours on that end do not imply
+    # that the points between them are (they keep the grid near the end)
+    f = np.round(np.arange(100, 133) / 100.0, 2)
+    warm = pseudo_force_spectrum(f, [zeta])
+    ref = pseudo_force_spectrum(f, [zeta], search="exhaustive")
+    np.testing.assert_allclose(warm.pseudo_force, ref.pseudo_force, rtol=TOL)
