@@ -92,9 +92,19 @@ def acceleration_derivatives(
     """
     # one component at a time on (..., n) arrays; the sums in the order of a sum over k
     cr, ci, w2 = c.real.T, c.imag.T, (w * w).T
+    # components at 1, 2, 3 ... times the first (a walking load's harmonics): their
+    # cos and sin from the first's by the angle-addition formulas, two functions in all
+    multiples = w.shape[1] > 1 and np.array_equal(w, w[:, :1] * np.arange(1, w.shape[1] + 1))
     for k, wk in enumerate(w.T):
-        ph = wk * t
-        cs, sn = np.cos(ph), np.sin(ph)
+        if not multiples:
+            ph = wk * t
+            cs, sn = np.cos(ph), np.sin(ph)
+        elif k == 0:
+            ph = wk * t
+            cs, sn = np.cos(ph), np.sin(ph)
+            c1, s1_ = cs, sn
+        else:
+            cs, sn = cs * c1 - sn * s1_, sn * c1 + cs * s1_
         er = cr[k] * cs - ci[k] * sn
         wei = wk * (cr[k] * sn + ci[k] * cs)
         w2er = w2[k] * er
