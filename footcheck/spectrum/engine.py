@@ -59,9 +59,11 @@ VERTEX_GAIN = 1e-5
 #: predictions of the two neighbours closer than this (Hz) are taken as one crest
 WARM_SAME = 0.005
 #: the warm points every ANCHOR_SPACING / MID_SPLIT (every 4th of the default grid, at
-#: most 0.04 Hz apart) are searched with every coarse candidate; a point between two of
-#: them that agree on one crest checks only the range ends and the resonances f / i
-#: (and is not zoomed at a range end where both neighbours settled on that end)
+#: most 0.04 Hz apart) are searched first, from the anchors; the rest from those two
+#: neighbours where both follow one resonance crest or settled on one range end. Between
+#: two neighbours (anchors or not) that follow one resonance crest the coarse candidates
+#: are the range ends and the resonances f / i only; between two settled on a range end
+#: also the grid within SETTLED_REACH of it, and that end is not zoomed
 MID_SPLIT = 8
 #: ... and between two that settled on one range end, the grid within this of that end
 #: (Hz; the detuned start-up crests of the default grid lie within 0.06 Hz of an end)
@@ -558,11 +560,12 @@ def spectrum_on_grid(
             search_eval = evaluator(part, search_samples_per_cycle, 1)
             if stage:  # a point between anchors
                 lo, hi = load.step_range
-                # predictions from the anchors; at stage 2 from the closer points of stage
-                # 1 where both are on one crest that is followed (then with fewer coarse
-                # candidates), else from the anchors as at stage 1
-                w, _, _ = warm_of(part, every)
-                agreed = settled = None
+                # predictions from the anchors, with fewer coarse candidates where both
+                # follow one resonance crest; at stage 2 from the closer points of stage 1
+                # where both follow one resonance crest or settled on one range end, else
+                # from the anchors as at stage 1
+                w, agreed, _ = warm_of(part, every)
+                settled = np.zeros(part.size, dtype=bool)
                 if stage == 2:
                     w_mid, agreed, settled = warm_of(part, every_mid)
                     w = np.where((agreed | settled)[:, None], w_mid, w)
