@@ -17,7 +17,9 @@ range ends, then a zoom around the two best candidates down to ``step_tolerance`
 (:func:`worst_step_frequency`), for every point (``search="exhaustive"``) or for anchors
 about ``ANCHOR_SPACING`` Hz apart, the points between them starting from their worst
 step frequencies, with the coarse candidates checked against that floor
-(:func:`warm_step_frequency`, ``search="warm"``, the default). See
+(:func:`warm_step_frequency`, ``search="warm"``, the default; first every
+``MID_SPLIT``-th of them, then the rest from those closer neighbours, with fewer coarse
+candidates between two that follow one resonance crest or settled on one range end). See
 docs/method-spectrum.md for the error budget.
 """
 
@@ -537,7 +539,9 @@ def spectrum_on_grid(
     each damping ratio (and the last; ``k`` frequencies about ``ANCHOR_SPACING`` apart)
     is searched from scratch
     (:func:`worst_step_frequency`) and the frequencies between two such anchors start
-    from their worst step frequencies (:func:`warm_step_frequency`); ``"exhaustive"``
+    from their worst step frequencies (:func:`warm_step_frequency`): every
+    ``k / MID_SPLIT``-th first, then the rest from those where both follow one
+    resonance crest or settled on one range end (else from the anchors); ``"exhaustive"``
     searches every point from scratch. The work is spread over ``workers`` threads;
     ``fields`` are the remaining :class:`PseudoForceSpectrum` fields (duration, loading ...).
     """
