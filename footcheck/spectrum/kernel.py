@@ -90,16 +90,33 @@ def acceleration_derivatives(
     ``Re(c e^{iwt})``, ``Re(i w c e^{iwt})``, ``Re(-w^2 c e^{iwt})`` in real arithmetic.
     ``t`` may carry leading axes (several times per item): ``t`` (..., n), ``c, w`` (n, k).
     """
-    ph = w * t[..., None]
-    cs, sn = np.cos(ph), np.sin(ph)
-    er = c.real * cs - c.imag * sn
-    ei = c.real * sn + c.imag * cs
+    # one component at a time on (..., n) arrays; the sums in the order of a sum over k
+    cr, ci, w2 = c.real.T, c.imag.T, (w * w).T
+    # components at 1, 2, 3 ... times the first (a walking load's harmonics): their
+    # cos and sin from the first's by the angle-addition formulas, two functions in all
+    multiples = w.shape[1] > 1 and np.array_equal(w, w[:, :1] * np.arange(1, w.shape[1] + 1))
+    for k, wk in enumerate(w.T):
+        if not multiples:
+            ph = wk * t
+            cs, sn = np.cos(ph), np.sin(ph)
+        elif k == 0:
+            ph = wk * t
+            cs, sn = np.cos(ph), np.sin(ph)
+            c1, s1_ = cs, sn
+        else:
+            cs, sn = cs * c1 - sn * s1_, sn * c1 + cs * s1_
+        er = cr[k] * cs - ci[k] * sn
+        wei = wk * (cr[k] * sn + ci[k] * cs)
+        w2er = w2[k] * er
+        if k == 0:
+            s0, s1, s2 = er, wei, w2er
+        else:
+            s0 += er
+            s1 += wei
+            s2 += w2er
     h = b * np.exp(lam * t)
     lh = lam * h
-    a0 = er.sum(axis=-1) + h.real
-    a1 = lh.real - (w * ei).sum(axis=-1)
-    a2 = (lam * lh).real - (w * w * er).sum(axis=-1)
-    return a0, a1, a2
+    return s0 + h.real, lh.real - s1, (lam * lh).real - s2
 
 
 def polish(
@@ -193,14 +210,23 @@ def _slow_extreme(p, amp, beta, q, phi, n_max):
 
 def _top_local_maxima(v: np.ndarray, k: int) -> list[np.ndarray]:
     """Column indices of the ``k`` largest local maxima (cyclic) of each row of ``v``."""
-    left, right = np.roll(v, 1, axis=1), np.roll(v, -1, axis=1)
-    lm = np.where((v >= left) & (v >= right), v, -np.inf)
-    k = min(k, v.shape[1])
-    idx = np.argpartition(-lm, k - 1, axis=1)[:, :k]
-    # a row with fewer than k local maxima repeats its global maximum
     top = np.argmax(v, axis=1)
-    ok = np.take_along_axis(lm, idx, axis=1) > -np.inf
-    return [np.where(ok[:, r], idx[:, r], top) for r in range(k)]
+    if k == 1:  # the largest sample is the largest local maximum
+        return [top]
+    # local maxima (cyclic): not below either neighbour
+    lm = v.copy()
+    lm[:, 1:][v[:, 1:] < v[:, :-1]] = -np.inf
+    lm[:, 0][v[:, 0] < v[:, -1]] = -np.inf
+    lm[:, :-1][v[:, :-1] < v[:, 1:]] = -np.inf
+    lm[:, -1][v[:, -1] < v[:, 0]] = -np.inf
+    # the k largest, one at a time; a row with fewer than k repeats its global maximum
+    rows = np.arange(v.shape[0])
+    out = []
+    for _ in range(min(k, v.shape[1])):
+        j = np.argmax(lm, axis=1)
+        out.append(np.where(lm[rows, j] > -np.inf, j, top))
+        lm[rows, j] = -np.inf
+    return out
 
 
 def periodic_peak(
@@ -429,7 +455,10 @@ def _polished(best, best_n, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_p
         for dn in (-1.0, 0.0, 1.0):
             nj = np.clip(best_n[rows, jj] + dn, 0.0, n_max[rows, jj])
             t0.append((nj + u[jj]) * tau)
-    polished = polish(np.stack(t0), c, w, bcoef, lam, tau / m, duration)  # (3 n_polish, n)
+    # and the window's end: a crest just before T can lie in a period whose sample at
+    # the crest's phase is after T (the phase's last period is one earlier)
+    t0.append(np.where(np.isfinite(duration), duration, t0[0]))
+    polished = polish(np.stack(t0), c, w, bcoef, lam, tau / m, duration)  # (3 n_polish + 1, n)
     return np.maximum(peak, polished.max(axis=0))
 
 
