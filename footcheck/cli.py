@@ -1558,6 +1558,7 @@ def spectrum(
             pseudo_force_spectrum,
         )
 
+        _keep_heap_pages(SPECTRUM_HEAP_PAD)
         try:
             with _NumericWarnings(debug):
                 if moving:
@@ -1591,6 +1592,33 @@ def spectrum(
     except Exception as exc:  # noqa: BLE001 - the shell's last line of defence
         raise _internal(exc, debug) from None
     raise typer.Exit(EXIT_PASS)
+
+
+#: glibc's ``M_TOP_PAD`` (``<malloc.h>``): the bytes its allocator keeps at the top of the
+#: heap when it gives freed memory back to the system
+_M_TOP_PAD = -2
+#: what ``footcheck spectrum`` keeps (64 MiB): its engine allocates and frees many large
+#: temporaries, and without a pad each is returned to the system and faulted in again
+#: (``--f-step 0.001``: 431,938 page faults and 1.2 s of system time, 18,552 and 0.06 s with
+#: the pad; peak memory 78 -> 87 MB; measured 2026-12-22)
+SPECTRUM_HEAP_PAD = 64 << 20
+
+
+def _keep_heap_pages(pad: int) -> bool:
+    """Ask the C allocator to keep ``pad`` bytes at the heap top (glibc ``mallopt``,
+    ``M_TOP_PAD``), for this process only; True when it took the setting. Elsewhere
+    (another C library, another system) nothing changes and the results are the same:
+    this is a matter of speed only."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+
+        mallopt = ctypes.CDLL(None).mallopt
+    except (OSError, AttributeError):
+        return False
+    mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
+    return mallopt(_M_TOP_PAD, pad) == 1
 
 
 # ------------------------------------------------------------------ parallel runs
