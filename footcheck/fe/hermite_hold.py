@@ -114,6 +114,10 @@ class _BlockRecurrence:
 
 #: Samples per block of :meth:`HermiteHold.run_blocks` (a block's arrays stay in cache).
 BLOCK_SAMPLES = 4096
+#: Largest record (samples x modes) whose force samples :meth:`HermiteHold.run_blocks` keeps
+#: (three float arrays of at most 2 MiB each), so that :meth:`HermiteHold.modal_acceleration`
+#: reads them instead of asking ``loads`` again.
+KEEP_SAMPLES = 1 << 18
 
 #: ``loads(k)`` -> ``(p, d_plus, d_minus)`` at the sample indices ``k`` (increasing), each of
 #: shape (len(k), n_modes): the modal forces and their right- and left-limit derivatives.
@@ -130,9 +134,11 @@ class HermiteHold:
     ``exp(-zeta omega t) sin(omega_d t)/omega_d = Im(exp(lam t))/omega_d``). Over a step,
     ``eta(t_k + s) = exp(lam s) eta_k + sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``.
 
-    The force samples are not stored: ``loads`` gives them at any sample indices
-    (:data:`Loads`), so a long record is integrated block by block
-    (:meth:`run_blocks`) and only ``eta`` is kept.
+    ``loads`` gives the force samples at any sample indices (:data:`Loads`), so a long
+    record is integrated block by block (:meth:`run_blocks`) and only ``eta`` is kept;
+    ``samples``, when given, are ``loads`` at every sample ``(p, d_plus, d_minus)``, each
+    (n_t, n_modes), kept by :meth:`run_blocks` for a record of at most
+    :data:`KEEP_SAMPLES` values.
     """
 
     omega: np.ndarray
@@ -140,6 +146,7 @@ class HermiteHold:
     h: float
     loads: Loads
     eta: np.ndarray  # (n_t, n_modes) complex
+    samples: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     @staticmethod
     def _lam(omega, zeta):
@@ -152,7 +159,8 @@ class HermiteHold:
         phi_(m+1)(lam h)`` collected per datum; each of shape (n_modes,)."""
         lam = cls._lam(omega, zeta)
         fact = np.array([1.0, 1.0, 2.0, 6.0])
-        big = (fact * h ** np.arange(1, 5) * phi_functions(lam * h)).T  # (4, n_modes)
+        powers = np.asarray(h, dtype=float)[..., None] ** np.arange(1, 5)  # h per column or one
+        big = (fact * powers * phi_functions(lam * h)).T  # (4, n_modes)
         a = big[0] - 3 * big[2] / h**2 + 2 * big[3] / h**3
         b = 3 * big[2] / h**2 - 2 * big[3] / h**3
         c = big[1] - 2 * big[2] / h + big[3] / h**2
@@ -166,7 +174,9 @@ class HermiteHold:
         eta = np.zeros(p.shape, dtype=complex)
         u = a * p[:-1] + b * p[1:] + c * d_plus[:-1] + e * d_minus[1:]
         eta[1:] = first_order_recurrence(np.exp(cls._lam(omega, zeta) * h), u)
-        return cls(omega, zeta, h, lambda k: (p[k], d_plus[k], d_minus[k]), eta)
+        return cls(
+            omega, zeta, h, lambda k: (p[k], d_plus[k], d_minus[k]), eta, (p, d_plus, d_minus)
+        )
 
     @classmethod
     def run_blocks(
@@ -183,8 +193,10 @@ class HermiteHold:
         ``sum_n w_jn q_n''`` (n_points, n_t) with the real weights ``w`` (n_points, n_modes).
 
         Same recurrence as :meth:`run`, carried from block to block (``eta`` at a block's
-        first sample starts the next), each block's loads asked once (plus the shared end
-        sample): no array of the whole record but ``eta`` and the result.
+        first sample starts the next), each block's loads asked once (the first block's
+        also give ``grid[0]``; the end sample is shared): no array of the whole record but
+        ``eta`` and the result, and, for a record of at most :data:`KEEP_SAMPLES` values,
+        the force samples (``samples``, read by :meth:`modal_acceleration`).
         """
         a, b, c, e = cls._weights(omega, zeta, h)
         lam = cls._lam(omega, zeta)
@@ -193,16 +205,25 @@ class HermiteHold:
         w_eta = (w * (lam**2 / lam.imag)).T  # q'' = Im(lam^2 eta)/omega_d + p, projected
         eta = np.zeros((n_t, omega.size), dtype=complex)
         grid = np.empty((n_t, w.shape[0]))
-        p, dp, dm = loads(np.array([0]))
-        grid[0] = p[0] @ w.T  # eta(0) = 0
+        kept = (
+            tuple(np.empty((n_t, omega.size)) for _ in range(3))
+            if n_t * omega.size <= KEEP_SAMPLES
+            else None
+        )
         recur = _BlockRecurrence(decay)
-        for s0 in range(0, n_t - 1, block):
+        for s0 in range(0, max(n_t - 1, 1), block):
             s1 = min(s0 + block, n_t - 1)
             p, dp, dm = loads(np.arange(s0, s1 + 1))
-            u = a * p[:-1] + b * p[1:] + c * dp[:-1] + e * dm[1:]
-            eta[s0 + 1 : s1 + 1] = recur(u, eta[s0])
-            grid[s0 + 1 : s1 + 1] = np.imag(eta[s0 + 1 : s1 + 1] @ w_eta) + p[1:] @ w.T
-        return cls(omega, zeta, h, loads, eta), grid.T
+            if kept is not None:
+                for store, values in zip(kept, (p, dp, dm), strict=True):
+                    store[s0 : s1 + 1] = values
+            if s0 == 0:
+                grid[0] = p[0] @ w.T  # eta(0) = 0
+            if s1 > s0:
+                u = a * p[:-1] + b * p[1:] + c * dp[:-1] + e * dm[1:]
+                eta[s0 + 1 : s1 + 1] = recur(u, eta[s0])
+                grid[s0 + 1 : s1 + 1] = np.imag(eta[s0 + 1 : s1 + 1] @ w_eta) + p[1:] @ w.T
+        return cls(omega, zeta, h, loads, eta, kept), grid.T
 
     def grid_acceleration(self, weights: np.ndarray) -> np.ndarray:
         """``sum_n w_kn q_n''`` on the grid, shape (len(weights), n_t): the modal accelerations
@@ -222,17 +243,55 @@ class HermiteHold:
             return np.imag(self.eta * lam**2) / wd + self.loads(np.arange(n_t))[0]
         t = np.asarray(t, dtype=float)
         k = np.clip(np.floor(t / self.h).astype(int), 0, n_t - 2)
-        ks, where = np.unique(np.concatenate([k, k + 1]), return_inverse=True)
-        p_all, dp_all, dm_all = self.loads(ks)
-        i0, i1 = where[: k.size], where[k.size :]
+        if self.samples is not None:
+            p_all, dp_all, dm_all = self.samples
+            i0, i1 = k, k + 1
+        else:
+            ks, where = np.unique(np.concatenate([k, k + 1]), return_inverse=True)
+            p_all, dp_all, dm_all = self.loads(ks)
+            i0, i1 = where[: k.size], where[k.size :]
         s = np.clip(t - k * self.h, 0.0, self.h)[:, None]
         c = hold_coefficients(p_all[i0], p_all[i1], dp_all[i0], dm_all[i1], self.h)
-        z = lam[None, :] * s
-        ph = phi_functions(z)
-        fact = (1.0, 1.0, 2.0, 6.0)
-        eta = np.exp(z) * self.eta[k]
-        ps = np.zeros_like(s * c[0])
-        for m in range(4):
-            eta = eta + c[m] * fact[m] * s ** (m + 1) * ph[..., m]
-            ps = ps + c[m] * s**m
-        return np.imag(eta * lam**2) / wd + ps
+        return _within_step(lam, self.eta[k], s, c)
+
+    def modal_acceleration_rows(
+        self, t: np.ndarray, columns: np.ndarray, n_valid: np.ndarray | None = None
+    ) -> np.ndarray:
+        """``q_n''`` of the oscillators ``columns`` (n_rows, m) at each row's own times ``t``
+        (n_rows, T), exact intra-step: shape (n_rows, T, m).
+
+        For a hold of several records side by side (a batch of step frequencies), each with
+        its own step (``h`` one per oscillator) and ``n_valid`` samples (one per
+        oscillator; default all): a row asks the oscillators of one record at its times,
+        evaluated as :meth:`modal_acceleration` does. Needs the kept ``samples``.
+        """
+        if self.samples is None:
+            raise ValueError("modal_acceleration_rows needs the force samples (samples=None)")
+        columns = np.asarray(columns)
+        h = np.broadcast_to(np.asarray(self.h, dtype=float), self.omega.shape)[columns][:, None]
+        n_t = self.eta.shape[0] if n_valid is None else np.asarray(n_valid)[columns][:, None]
+        t = np.asarray(t, dtype=float)[:, :, None]
+        k = np.minimum(np.maximum(np.floor(t / h).astype(int), 0), n_t - 2)  # (n_rows, T, m)
+        col = columns[:, None, :]
+        p_all, dp_all, dm_all = self.samples
+        s = np.minimum(np.maximum(t - k * h, 0.0), h)
+        c = hold_coefficients(
+            p_all[k, col], p_all[k + 1, col], dp_all[k, col], dm_all[k + 1, col], h
+        )
+        lam = self._lam(self.omega, self.zeta)[columns][:, None, :]
+        return _within_step(lam, self.eta[k, col], s, c)
+
+
+def _within_step(lam: np.ndarray, eta_k: np.ndarray, s: np.ndarray, c) -> np.ndarray:
+    """``q''`` at ``s`` into a step that starts at ``eta_k``, the force ``sum c_m s^m`` on it:
+    ``eta = exp(lam s) eta_k + sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``,
+    ``q'' = Im(lam^2 eta) / omega_d + p(s)`` (:class:`HermiteHold`); arrays broadcast."""
+    z = lam * s
+    ph = phi_functions(z)
+    fact = (1.0, 1.0, 2.0, 6.0)
+    eta = np.exp(z) * eta_k
+    ps = np.zeros_like(s * c[0])
+    for m in range(4):
+        eta = eta + c[m] * fact[m] * s ** (m + 1) * ph[..., m]
+        ps = ps + c[m] * s**m
+    return np.imag(eta * lam**2) / lam.imag + ps

@@ -77,6 +77,7 @@ def refine_own_rows(
     *,
     n_candidates: int = 8,
     n_sub: int = 16,
+    n_valid: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Per row of ``y`` (n_rows, len(t)): ``(max |fun|, time)`` by the refinement of
     :func:`~footcheck.dynamics.peaks.refine_peak`, all rows in one pass.
@@ -88,25 +89,37 @@ def refine_own_rows(
     each parabolic vertex (``fun`` is called twice in all); a row with fewer maxima
     resamples its largest sample's bracket in their place. Every value returned is a
     value of ``fun`` or a sample.
+
+    ``t`` holds the sample times common to every row (n_t,) or each row's own
+    (n_rows, n_t); with ``n_valid`` (n_rows,), row ``i`` is only its first
+    ``n_valid[i]`` samples (at least 3; records of several lengths side by side), the
+    rest ignored.
     """
     a = np.abs(y)
     n_rows, n_t = a.shape
     rows = np.arange(n_rows)
+    t = np.broadcast_to(np.asarray(t, dtype=float), a.shape)
+    ends = np.full(n_rows, n_t) if n_valid is None else np.asarray(n_valid, dtype=int)
+    if n_valid is not None:
+        a = np.where(np.arange(n_t) < ends[:, None], a, -np.inf)
     k = np.argmax(a, axis=1)
-    best_v, best_t = a[rows, k], t[k]
-    if n_t < 3:
+    best_v, best_t = a[rows, k], t[rows, k]
+    if int(ends.min()) < 3:
         return best_v, best_t
     mid = a[:, 1:-1]
-    r, c = np.nonzero((mid >= a[:, :-2]) & (mid >= a[:, 2:]))  # local maxima, by row
+    inner = (mid >= a[:, :-2]) & (mid >= a[:, 2:])  # local maxima, by row
+    if n_valid is not None:
+        inner &= np.arange(1, n_t - 1) < (ends - 1)[:, None]  # interior of each record
+    r, c = np.nonzero(inner)
     rank = parabolic_vertex(a[r, c], a[r, c + 1], a[r, c + 2])
     order = np.lexsort((-rank, r))  # by row, best first
     r, c = r[order], c[order] + 1
     place = np.arange(r.size) - np.searchsorted(r, r)  # rank within the row
     keep = place < n_candidates
-    n_c = min(n_candidates, n_t - 2)
-    top = np.repeat(np.clip(k, 1, n_t - 2)[:, None], n_c, axis=1)  # rows short of maxima
+    n_c = min(n_candidates, int(ends.min()) - 2)
+    top = np.repeat(np.clip(k, 1, ends - 2)[:, None], n_c, axis=1)  # rows short of maxima
     top[r[keep], place[keep]] = c[keep]
-    lo, hi = t[top - 1], t[top + 1]
+    lo, hi = t[rows[:, None], top - 1], t[rows[:, None], top + 1]
     sub = np.linspace(0.0, 1.0, n_sub + 1)
     ts = lo[..., None] + (hi - lo)[..., None] * sub  # (n_rows, n_c, n_sub + 1)
     vs = np.abs(fun(ts.reshape(n_rows, -1))).reshape(ts.shape)

@@ -66,10 +66,15 @@ from footcheck.dynamics.damping import ModeDamping
 from footcheck.dynamics.sdof import steady_state_duration
 from footcheck.fe.beam import BeamModel, FeSystem, assemble, mesh_beam
 from footcheck.fe.closed_form import ModalHarmonicResponse, harmonic_terms
-from footcheck.fe.hermite_hold import FORCE_TOLERANCE, HermiteHold, hold_time_step
+from footcheck.fe.hermite_hold import FORCE_TOLERANCE, KEEP_SAMPLES, HermiteHold, hold_time_step
 from footcheck.fe.modal import ModalBasis, default_cutoff_hz, modal_analysis
 from footcheck.fe.peaks import refine_own_rows, refine_rows
-from footcheck.fe.walking_force import free_end_fades, walker_modal_loads, walker_speed
+from footcheck.fe.walking_force import (
+    deck_modal_loads,
+    free_end_fades,
+    walker_modal_loads,
+    walker_speed,
+)
 from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time
 
 STARTUP_TREATMENTS = ("cutoff", "ramp", "none")
@@ -714,6 +719,128 @@ def moving_response(
     )
 
 
+def moving_peaks(
+    model: BeamModel,
+    load: WalkingLoad,
+    step_frequencies: Sequence[float] | np.ndarray,
+    *,
+    speed: float | None = None,
+    speed_table: SpeedTable | None = None,
+    response_points: float | Sequence[float] | None = None,
+    damping: float | Sequence[float] = 0.01,
+    startup: str = "cutoff",
+    ramp_time: float = DEFAULT_RAMP_TIME,
+    free_vibration_time: float | None = None,
+    free_end_fade: bool = True,
+    force_tolerance: float = FORCE_TOLERANCE,
+    resolve_modes: bool = True,
+    elements_per_span: int | None = None,
+    max_element_length: float | None = None,
+    mass_matrix: str = "consistent",
+    n_modes: int | None = None,
+    cutoff_hz: float | None = None,
+) -> np.ndarray:
+    """Peak ``|a|`` (largest over the response points) of :func:`moving_response` at each
+    step frequency, all integrated together: the worst-f_s search's response.
+
+    Each step frequency keeps its own speed, time step, exit time and record length
+    (:func:`_hold_grid`); the records lie side by side as the columns of one
+    :class:`~footcheck.fe.hermite_hold.HermiteHold` (one oscillator per step frequency and
+    mode, each with its own step), their modal loads evaluated in one pass
+    (:func:`~footcheck.fe.walking_force.deck_modal_loads`) and their peaks refined
+    together (:func:`~footcheck.fe.peaks.refine_own_rows` on each record's own samples, the
+    candidates of :func:`~footcheck.dynamics.peaks.refine_peak`). Same samples, recurrence
+    and refinement as :func:`moving_response`, so a peak differs from
+    ``moving_response(...).peak_acceleration`` by round-off only. A batch whose records
+    hold more than :data:`~footcheck.fe.hermite_hold.KEEP_SAMPLES` values runs one
+    :func:`moving_response` per step frequency (the per-call overhead the batch saves is
+    then small beside the work).
+    """
+    fs = np.asarray(step_frequencies, dtype=float).ravel()
+    kw = dict(
+        speed=speed, speed_table=speed_table, response_points=response_points,
+        damping=damping, startup=startup, ramp_time=ramp_time,
+        free_vibration_time=free_vibration_time, free_end_fade=free_end_fade,
+        force_tolerance=force_tolerance, resolve_modes=resolve_modes,
+        elements_per_span=elements_per_span, max_element_length=max_element_length,
+        mass_matrix=mass_matrix, n_modes=n_modes, cutoff_hz=cutoff_hz,
+    )  # fmt: skip
+    if fs.size == 0:
+        return np.zeros(0)
+    s = prepare(
+        model,
+        load,
+        response_points,
+        [],
+        damping=damping,
+        startup=startup,
+        elements_per_span=elements_per_span,
+        max_element_length=max_element_length,
+        mass_matrix=mass_matrix,
+        n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
+    )
+    v = np.array([walker_speed(float(f), speed, speed_table) for f in fs])
+    t_d = np.array([crossing_time(model.total_length, x) for x in v])
+    if startup == "ramp" and not np.all((0 < ramp_time) & (ramp_time < t_d)):
+        raise ValueError(f"ramp_time must lie in (0, t_d = {t_d.min()} s), got {ramp_time}")
+    steps = [
+        _hold_grid(
+            s, load, float(f), float(td), free_vibration_time, force_tolerance, resolve_modes
+        )
+        for f, td in zip(fs, t_d, strict=True)
+    ]
+    h = np.array([g[0] for g in steps])
+    n_cross = np.array([g[1] for g in steps])
+    n_t = np.array([g[2] + 1 for g in steps])
+    n_m, n_f, n_last = s.basis.n_modes, fs.size, int(n_t.max())
+    if n_f * n_last * n_m > KEEP_SAMPLES:
+        return np.array([moving_response(model, load, f, **kw).peak_acceleration for f in fs])
+
+    # the walker on the deck, every record's samples in one pass (t_k = k h as the record's)
+    samples = np.arange(n_last)
+    n_on = [
+        int(np.searchsorted(samples[:n] * hj, td * (1 + 1e-12), side="right"))
+        for n, hj, td in zip(n_t, h, t_d, strict=True)
+    ]
+    rec = np.repeat(np.arange(n_f), n_on)
+    k = np.concatenate([samples[:n] for n in n_on])
+    p_on, d_on = deck_modal_loads(
+        s.basis, load, fs[rec], v[rec], k * h[rec], t_d[rec], startup, ramp_time, free_end_fade
+    )
+    cols = rec[:, None] * n_m + np.arange(n_m)  # record j's oscillators: j n_m .. j n_m + n_m - 1
+    p = np.zeros((n_last, n_f * n_m))
+    d_minus = np.zeros_like(p)
+    p[k[:, None], cols] = p_on
+    d_minus[k[:, None], cols] = d_on
+    # the walker has left: the right-limit derivative at t_d and after is zero
+    d_plus = np.where(samples[:, None] >= np.repeat(n_cross, n_m)[None, :], 0.0, d_minus)
+
+    phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes)
+    n_p = phi_r.shape[0]
+    weights = np.kron(np.eye(n_f), phi_r)  # record j's points on record j's modes
+    hold, grid = HermiteHold.run_blocks(
+        np.tile(s.basis.omega, n_f),
+        np.tile(s.zeta, n_f),
+        np.repeat(h, n_m),
+        n_last,
+        lambda i: (p[i], d_plus[i], d_minus[i]),
+        weights,
+    )
+    row_rec = np.repeat(np.arange(n_f), n_p)  # row j n_p + i: record j at point i
+    row_cols = row_rec[:, None] * n_m + np.arange(n_m)
+    row_phi = np.tile(phi_r, (n_f, 1))
+    col_n_t = np.repeat(n_t, n_m)
+
+    def acc(t_rows: np.ndarray) -> np.ndarray:
+        q = hold.modal_acceleration_rows(t_rows, row_cols, col_n_t)  # (rows, T, n_modes)
+        return np.einsum("rtm,rm->rt", q, row_phi)
+
+    times = samples[None, :] * h[row_rec][:, None]
+    peaks, _ = refine_own_rows(acc, times, grid, n_valid=n_t[row_rec])
+    return peaks.reshape(n_f, n_p).max(axis=1)
+
+
 def _hold_grid(
     s: _Setup,
     load: WalkingLoad,
@@ -792,8 +919,9 @@ def with_more_modes(
     mode set begins with them and keeps the record's time step, the response of the added
     modes alone (:func:`_moving_record`) is added to ``base``'s record and its exact
     acceleration (modal superposition is linear), and the peak refined on the sum; the
-    same result as the whole analysis to round-off. Otherwise, and for the stationary
-    walker, the whole analysis is run. ``options`` are those of ``base``'s analysis.
+    same result as the whole analysis to round-off (``base`` itself when the cut-off adds
+    no mode). Otherwise, and for the stationary walker, the whole analysis is run.
+    ``options`` are those of ``base``'s analysis.
     """
     kw = options | {"cutoff_hz": cutoff_hz, "elements_per_span": base.elements_per_span}
     kw.pop("max_element_length", None)
@@ -824,7 +952,7 @@ def with_more_modes(
         options.get("resolve_modes", True),
     )
     same = (
-        s.basis.n_modes > n
+        s.basis.n_modes >= n
         and np.allclose(s.basis.frequencies[:n], base.frequencies, rtol=1e-12, atol=0.0)
         and np.array_equal(s.zeta[:n], base.damping)
         and h == base.dt
@@ -832,6 +960,8 @@ def with_more_modes(
     )
     if not same:
         return ANALYSES[base.case](model, load, base.step_frequency, **kw)
+    if s.basis.n_modes == n:  # no mode added: the whole analysis would be base's own
+        return base
     extra = ModalBasis(s.system, s.basis.omega[n:], s.basis.shapes[:, n:])
     grid_x, acc_x = _moving_record(
         extra, s.zeta[n:], s.points, load, base.step_frequency, base.speed, h, n_cross,

@@ -37,40 +37,47 @@ def walker_speed(step_frequency: float, speed: float | None, table: SpeedTable |
 
 
 def harmonic_sum_and_derivative(
-    load: WalkingLoad, step_frequency: float, t: np.ndarray
+    load: WalkingLoad, step_frequency: float | np.ndarray, t: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """``F(t) = sum_i A_i cos(i w t + p_i)`` (N) and ``F'(t)`` (N/s), one complex exponential per
     sample.
 
     With ``z = exp(j w t)`` (``w = 2 pi f_s``) every harmonic is a power ``z^i`` of the
     same phasor (integer orders), so ``F = Re(sum_i A_i e^(j p_i) z^i)`` and
-    ``F' = Re(sum_i j i w A_i e^(j p_i) z^i)``; the powers are built by repeated
+    ``F' = w Re(sum_i j i A_i e^(j p_i) z^i)``; the powers are built by repeated
     multiplication (round-off ~1e-16 per factor, no cos/sin per harmonic).
+    ``step_frequency`` is one value or one per sample (a batch of walkers).
     """
     orders = [h.order for h in load.harmonics]
-    amp, omg, phs = load.components(step_frequency)
-    z = np.exp(1j * (2.0 * math.pi * step_frequency) * np.asarray(t, dtype=float))
+    amp, _, phs = load.components(1.0)
+    w = 2.0 * math.pi * np.asarray(step_frequency, dtype=float)
+    z = np.exp(1j * w * np.asarray(t, dtype=float))
     powers = [z]
     for _ in range(1, max(orders)):
         powers.append(powers[-1] * z)
     zi = np.stack([powers[i - 1] for i in orders], axis=1)  # (n_t, n_harmonics)
     c = amp * np.exp(1j * phs)
-    return (zi @ c).real, (zi @ (1j * omg * c)).real
+    return (zi @ c).real, w * (zi @ (1j * np.array(orders, dtype=float) * c)).real
 
 
 def half_cosine_fade(
-    t: np.ndarray, t_start: float, t_end: float, fades: tuple[float, float]
+    t: np.ndarray,
+    t_start: float,
+    t_end: float | np.ndarray,
+    fades: tuple[float | np.ndarray, float | np.ndarray],
 ) -> tuple[np.ndarray, np.ndarray]:
     """Envelope that rises over ``fades[0]`` (s) after ``t_start`` and falls over ``fades[1]``
     before ``t_end`` (half-cosine each, 1 between), and its time derivative.
 
     A fade of 0 at an end means none there. A walker stepping onto or off the deck at
     a free end loads it over one step, not at once (docs/method-mdf.md, "Free ends").
+    ``t_end`` and the fades are one value or one per sample (a batch of walkers; a fade
+    is then positive for every sample or for none).
     """
     t = np.asarray(t, dtype=float)
     e, de = np.ones_like(t), np.zeros_like(t)
     for sign, t0, active in ((1.0, t_start, fades[0]), (-1.0, t_end, fades[1])):
-        if active <= 0:
+        if not np.all(np.asarray(active) > 0):
             continue
         s = sign * (t - t0)  # time since entry / until exit
         inside = (s >= 0) & (s < active)
@@ -112,8 +119,11 @@ def walker_force(
     return f, df
 
 
-def free_end_fades(basis: ModalBasis, step_frequency: float, enabled: bool) -> tuple[float, float]:
-    """Fade lengths (s) at entry and exit: one step period ``1/f_s`` at a free end, else 0."""
+def free_end_fades(
+    basis: ModalBasis, step_frequency: float | np.ndarray, enabled: bool
+) -> tuple[float | np.ndarray, float | np.ndarray]:
+    """Fade lengths (s) at entry and exit: one step period ``1/f_s`` at a free end, else 0
+    (per walker for an array of step frequencies)."""
     if not enabled:
         return 0.0, 0.0
     sup = basis.system.mesh.model.supports
@@ -138,27 +148,55 @@ def walker_modal_loads(
     ``e`` fades the force in or out over one step period where the walker enters or leaves
     at a free end (``free_end_fade``; :func:`half_cosine_fade`).
     ``t`` must be increasing (the walker is on the bridge for a leading run of samples).
+    With the derivative, :func:`deck_modal_loads` on that run.
+    """
+    total = basis.system.mesh.model.total_length
+    t_d = crossing_time(total, speed)
+    n_on = int(np.searchsorted(t, t_d * (1 + 1e-12), side="right"))
+    p = np.zeros((t.size, basis.n_modes))
+    if not with_derivative:
+        t_on = t[:n_on]
+        fades = free_end_fades(basis, step_frequency, free_end_fade)
+        env = half_cosine_fade(t_on, 0.0, t_d, fades) if any(fades) else None
+        f, _ = walker_force(load, step_frequency, t_on, startup, ramp_time, False, env)
+        p[:n_on] = basis.shape_at(np.minimum(speed * t_on, total)) * f[:, None]
+        return p, None
+    d = np.zeros_like(p)
+    p[:n_on], d[:n_on] = deck_modal_loads(
+        basis, load, step_frequency, speed, t[:n_on], t_d, startup, ramp_time, free_end_fade
+    )
+    return p, d
+
+
+def deck_modal_loads(
+    basis: ModalBasis,
+    load: WalkingLoad,
+    step_frequency: float | np.ndarray,
+    speed: float | np.ndarray,
+    t: np.ndarray,
+    t_d: float | np.ndarray,
+    startup: str,
+    ramp_time: float,
+    free_end_fade: bool = True,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``p_n = phi_n(v t) F r e`` and ``dp_n/dt = (F r e)' phi_n + F r e v phi_n'`` (left
+    limits) at times ``t`` (any order) with the walker on the deck, ``t <= t_d``.
+
+    ``step_frequency``, ``speed`` and the exit time ``t_d`` are one value or one per
+    sample: samples of several walkers (step frequencies) are then evaluated in one pass.
     ``phi_n`` and ``phi_n'`` are evaluated directly on the element DOFs, the force folded
     into the shape-function weights (:meth:`footcheck.fe.beam.Mesh.weighted_dofs`).
     """
     mesh = basis.system.mesh
-    total = mesh.model.total_length
-    t_d = crossing_time(total, speed)
-    n_on = int(np.searchsorted(t, t_d * (1 + 1e-12), side="right"))
-    t_on = t[:n_on]
     fades = free_end_fades(basis, step_frequency, free_end_fade)
-    env = half_cosine_fade(t_on, 0.0, t_d, fades) if any(fades) else None
-    f, df = walker_force(load, step_frequency, t_on, startup, ramp_time, with_derivative, env)
-    x = np.minimum(speed * t_on, total)
-    p = np.zeros((t.size, basis.n_modes))
-    if not with_derivative:
-        p[:n_on] = basis.shape_at(x) * f[:, None]
-        return p, None
+    has_fade = any(np.all(np.asarray(a) > 0) for a in fades)
+    env = half_cosine_fade(t, 0.0, t_d, fades) if has_fade else None
+    f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env)
+    x = np.minimum(speed * t, mesh.model.total_length)
     # the force folded into the shape functions: p = (N F) . u_e, dp/dt = (N F' + N' v F) . u_e
     e, xi = mesh.locate(x)
     L = mesh.lengths[e]
     n, dn = hermite_shape_functions(xi, L), hermite_shape_derivatives(xi, L)
-    p[:n_on] = mesh.weighted_dofs(n * f[:, None], basis.full_shapes, e)
-    d = np.zeros_like(p)
-    d[:n_on] = mesh.weighted_dofs(n * df[:, None] + dn * (speed * f)[:, None], basis.full_shapes, e)
+    p = mesh.weighted_dofs(n * f[:, None], basis.full_shapes, e)
+    d = mesh.weighted_dofs(n * df[:, None] + dn * (speed * f)[:, None], basis.full_shapes, e)
     return p, d

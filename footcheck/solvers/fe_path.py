@@ -21,6 +21,7 @@ from footcheck.fe.response import (
     ConvergenceError,
     MdfResult,
     converge_mesh,
+    moving_peaks,
     screen_modes,
     stationary_peaks,
     with_more_modes,
@@ -199,9 +200,13 @@ def fe_solve(
         return r.peak_acceleration
 
     def peaks(fs: np.ndarray) -> np.ndarray:
-        # the candidates and Brent's opening steps in one call (stationary walker)
-        return stationary_peaks(
-            beam, problem.load, fs, elements_per_span=o.mdf.search_elements, **kw
+        # the candidates and Brent's opening steps in one call
+        if load_case == LoadCase.STATIONARY:
+            return stationary_peaks(
+                beam, problem.load, fs, elements_per_span=o.mdf.search_elements, **kw
+            )
+        return moving_peaks(
+            beam, problem.load, fs, elements_per_span=o.mdf.search_elements, **rank_kw
         )
 
     if choice.value is None:
@@ -213,7 +218,7 @@ def fe_solve(
                 beam, problem.load, load_case, elements_per_span=o.mdf.search_elements, **kw
             ),
             coherent=load_case == LoadCase.STATIONARY,
-            prefetch=peaks if load_case == LoadCase.STATIONARY else None,
+            prefetch=peaks,
         )[0]
     else:
         fs = choice.value
