@@ -44,6 +44,15 @@ def _series_terms(r: float, kmax: int) -> int:
     return 18
 
 
+def _phi_series(z: np.ndarray, r: float, k: int) -> np.ndarray:
+    """``phi_k(z)`` for ``|z| <= r < 1``: its Taylor series by Horner's rule,
+    :func:`_series_terms` ``(r, k)`` terms (truncation < 1e-17)."""
+    ser = np.zeros_like(z)
+    for j in range(_series_terms(r, k) - 1, -1, -1):
+        ser = ser * z + 1.0 / math.factorial(j + k)
+    return ser
+
+
 def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
     """``phi_k(z) = sum_j z^j / (j + k)!`` for k = 1..kmax, shape ``z.shape + (kmax,)``.
 
@@ -61,10 +70,7 @@ def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
     small = mag < 1.0
     zs = np.where(small, z, 0.0)
     zl = np.where(small, 1.0, z)
-    ser = np.zeros_like(zs)
-    for j in range(_series_terms(float(np.max(mag, where=small, initial=0.0)), kmax) - 1, -1, -1):
-        ser = ser * zs + 1.0 / math.factorial(j + kmax)
-    small_phi = [ser]
+    small_phi = [_phi_series(zs, float(np.max(mag, where=small, initial=0.0)), kmax)]
     for k in range(kmax, 1, -1):
         small_phi.append(zs * small_phi[-1] + 1.0 / math.factorial(k - 1))
     small_phi.reverse()  # phi_1 .. phi_kmax
@@ -84,6 +90,17 @@ def hold_coefficients(p0, p1, d0, d1, h):
     return p0, d0, c2, c3
 
 
+def _powers(log_a: np.ndarray, n: int) -> np.ndarray:
+    """``exp(m log_a)`` for m < n (rows) and each column of ``log_a``, as
+    ``exp(q r log_a) exp(j log_a)`` with ``m = q r + j``, ``j < r = ceil(sqrt(n))``: about
+    ``2 sqrt(n)`` complex exponentials instead of ``n``, the same rounding of ``log_a``
+    carried (relative error ~ m |log_a| eps either way) and one product more."""
+    r = max(1, math.isqrt(n - 1) + 1) if n > 1 else 1
+    fine = np.exp(np.arange(r)[:, None] * log_a)  # (r, n_columns)
+    coarse = np.exp(np.arange(-(-n // r))[:, None] * (r * log_a))
+    return (coarse[:, None, :] * fine[None, :, :]).reshape(-1, log_a.size)[:n]
+
+
 class _BlockRecurrence:
     """``y[k] = a y[k-1] + u[k]`` from a given ``y[-1]`` (columns with their own ``a``), by
     the blocked cumulative sum of :func:`footcheck.dynamics.recurrence.first_order_recurrence`
@@ -100,9 +117,9 @@ class _BlockRecurrence:
     def __call__(self, u: np.ndarray, carry: np.ndarray) -> np.ndarray:
         n = u.shape[0]
         if self.up.shape[0] < min(n, self.block):
-            m_log_a = np.arange(min(n, self.block))[:, None] * np.log(self.a)
-            self.up = np.exp(m_log_a)  # a^m, relative error ~ m |log a| eps
-            self.down = np.exp(-m_log_a)  # a^-m
+            m = min(n, self.block)
+            self.up = _powers(np.log(self.a), m)  # a^m, relative error ~ m |log a| eps
+            self.down = _powers(-np.log(self.a), m)  # a^-m
         y = np.empty(u.shape, dtype=complex)
         for s in range(0, n, self.block):
             k = min(self.block, n - s)
@@ -283,15 +300,28 @@ class HermiteHold:
 
 
 def _within_step(lam: np.ndarray, eta_k: np.ndarray, s: np.ndarray, c) -> np.ndarray:
-    """``q''`` at ``s`` into a step that starts at ``eta_k``, the force ``sum c_m s^m`` on it:
-    ``eta = exp(lam s) eta_k + sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``,
-    ``q'' = Im(lam^2 eta) / omega_d + p(s)`` (:class:`HermiteHold`); arrays broadcast."""
+    """``q''`` at ``s`` into a step that starts at ``eta_k``, the force ``p = sum c_m s^m`` on
+    it: ``eta = exp(lam s) eta_k + g(s)``, ``q'' = Im(lam^2 eta) / omega_d + p(s)``
+    (:class:`HermiteHold`); arrays broadcast.
+
+    ``g(s) = int_0^s exp(lam (s - u)) p(u) du = sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``. For
+    ``|lam s| < 1`` (the usual case) the same ``g`` by its Taylor series at 0, with one
+    function ``phi_4``: ``g' = lam g + p``, ``g(0) = 0`` give ``g^(n)(0) = d_n`` with
+    ``d_1 = c_0``, ``d_2 = lam d_1 + c_1``, ``d_3 = lam d_2 + 2 c_2``,
+    ``d_4 = lam d_3 + 6 c_3`` and ``d_n = lam^(n-4) d_4`` above (the fourth derivative of
+    the cubic ``p`` is 0), so ``g = d_1 s + d_2 s^2/2 + d_3 s^3/6 + d_4 s^4 phi_4(lam s)``:
+    the terms of the ``phi_k`` form collected by powers of ``s``.
+    """
     z = lam * s
-    ph = phi_functions(z)
-    fact = (1.0, 1.0, 2.0, 6.0)
-    eta = np.exp(z) * eta_k
-    ps = np.zeros_like(s * c[0])
-    for m in range(4):
-        eta = eta + c[m] * fact[m] * s ** (m + 1) * ph[..., m]
-        ps = ps + c[m] * s**m
-    return np.imag(eta * lam**2) / lam.imag + ps
+    r = float(np.max(np.abs(z), initial=0.0))
+    ps = ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
+    if r < 1.0:
+        d2 = lam * c[0] + c[1]
+        d3 = lam * d2 + 2.0 * c[2]
+        d4 = lam * d3 + 6.0 * c[3]
+        tail = d4 * s * _phi_series(z, r, 4)
+        g = s * (c[0] + s * (0.5 * d2 + s * (d3 / 6.0 + tail)))
+    else:
+        ph = phi_functions(z)
+        g = sum(c[m] * math.factorial(m) * s ** (m + 1) * ph[..., m] for m in range(4))
+    return np.imag((np.exp(z) * eta_k + g) * lam**2) / lam.imag + ps

@@ -896,7 +896,7 @@ def _moving_record(
         d_plus = np.where((k >= n_cross)[:, None], 0.0, d_minus)
         return p, d_plus, d_minus
 
-    phi_r = basis.shape_at(np.array(points))
+    phi_r = shapes_at_points(basis, points)
     hold, grid = HermiteHold.run_blocks(basis.omega, zeta, h, n_t, loads, phi_r)
 
     def acc(t: np.ndarray) -> np.ndarray:

@@ -9,10 +9,10 @@ the deck at a free end (a cantilever tip), a fade over one step period
 from __future__ import annotations
 
 import math
+import weakref
 
 import numpy as np
 
-from footcheck.fe.beam import hermite_shape_derivatives, hermite_shape_functions
 from footcheck.fe.modal import ModalBasis
 from footcheck.loads.walking import SpeedTable, WalkingLoad, crossing_time, murray_table3
 
@@ -184,19 +184,49 @@ def deck_modal_loads(
 
     ``step_frequency``, ``speed`` and the exit time ``t_d`` are one value or one per
     sample: samples of several walkers (step frequencies) are then evaluated in one pass.
-    ``phi_n`` and ``phi_n'`` are evaluated directly on the element DOFs, the force folded
-    into the shape-function weights (:meth:`footcheck.fe.beam.Mesh.weighted_dofs`).
+    ``phi_n`` and ``phi_n'`` are the element cubics of the modes (:func:`element_cubics`).
     """
     mesh = basis.system.mesh
     fades = free_end_fades(basis, step_frequency, free_end_fade)
-    has_fade = any(np.all(np.asarray(a) > 0) for a in fades)
-    env = half_cosine_fade(t, 0.0, t_d, fades) if has_fade else None
+    env = half_cosine_fade(t, 0.0, t_d, fades) if free_end_fade and _free_ends(basis) else None
     f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env)
-    x = np.minimum(speed * t, mesh.model.total_length)
-    # the force folded into the shape functions: p = (N F) . u_e, dp/dt = (N F' + N' v F) . u_e
-    e, xi = mesh.locate(x)
-    L = mesh.lengths[e]
-    n, dn = hermite_shape_functions(xi, L), hermite_shape_derivatives(xi, L)
-    p = mesh.weighted_dofs(n * f[:, None], basis.full_shapes, e)
-    d = mesh.weighted_dofs(n * df[:, None] + dn * (speed * f)[:, None], basis.full_shapes, e)
-    return p, d
+    e, xi = mesh.locate(np.minimum(speed * t, mesh.model.total_length))
+    c = element_cubics(basis)
+    xi = xi[:, None]
+    phi = ((c[3][e] * xi + c[2][e]) * xi + c[1][e]) * xi + c[0][e]  # Horner in xi
+    slope = (c[6][e] * xi + c[5][e]) * xi + c[4][e]
+    return phi * f[:, None], phi * df[:, None] + slope * (speed * f)[:, None]
+
+
+def _free_ends(basis: ModalBasis) -> bool:
+    sup = basis.system.mesh.model.supports
+    return sup[0] == "free" or sup[-1] == "free"
+
+
+#: :func:`element_cubics` per basis (identity).
+_CUBICS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def element_cubics(basis: ModalBasis) -> np.ndarray:
+    """The mode shapes on each element as cubics in ``xi = (x - x_1)/L``, and their slopes:
+    ``c`` (7, n_elements, n_modes) with ``phi_n = sum_(m<4) c_m xi^m`` and
+    ``phi_n' = sum_(m<3) c_(4+m) xi^m`` (read-only, memoised per basis).
+
+    :func:`~footcheck.fe.beam.hermite_shape_functions` on the element DOFs
+    ``(w_1, theta_1, w_2, theta_2)`` collected by powers of ``xi``:
+    ``c_0 = w_1``, ``c_1 = L theta_1``, ``c_2 = 3 (w_2 - w_1) - L (2 theta_1 + theta_2)``,
+    ``c_3 = 2 (w_1 - w_2) + L (theta_1 + theta_2)``; the slope ``(c_1 + 2 c_2 xi + 3 c_3 xi^2)
+    / L``. Evaluated by Horner's rule at a walker's positions: one gather per coefficient
+    instead of the four shape functions and DOF rows of each point.
+    """
+    if basis not in _CUBICS:
+        mesh, u = basis.system.mesh, basis.full_shapes
+        L = mesh.lengths[:, None]
+        w1, t1, w2, t2 = u[0:-2:2], u[1:-2:2], u[2::2], u[3::2]
+        c0, c1 = w1, L * t1
+        c2 = 3.0 * (w2 - w1) - L * (2.0 * t1 + t2)
+        c3 = 2.0 * (w1 - w2) + L * (t1 + t2)
+        cubics = np.stack([c0, c1, c2, c3, c1 / L, 2.0 * c2 / L, 3.0 * c3 / L])
+        cubics.setflags(write=False)
+        _CUBICS[basis] = cubics
+    return _CUBICS[basis]
