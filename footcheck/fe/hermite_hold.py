@@ -36,12 +36,13 @@ def hold_time_step(omega_max: float, tol: float = FORCE_TOLERANCE) -> float:
 
 
 def _series_terms(r: float, kmax: int) -> int:
-    """Terms ``J`` of ``sum_j z^j / (j + kmax)!`` for ``|z| <= r < 1``: the first term dropped,
-    ``r^J / (J + kmax)!``, is below 1e-17 (at most 18 terms, enough for every ``r < 1``)."""
-    for n_terms in range(1, 18):
+    """Terms ``J`` of ``sum_j z^j / (j + kmax)!`` for ``|z| <= r < 2``: the first term dropped,
+    ``r^J / (J + kmax)!``, is below 1e-17 (at most 18 terms for every ``r < 1``, 28 for
+    ``r < 2``)."""
+    for n_terms in range(1, 28):
         if r**n_terms / math.factorial(n_terms + kmax) < 1e-17:
             return n_terms
-    return 18
+    return 28
 
 
 def _phi_series(z: np.ndarray, r: float, k: int) -> np.ndarray:
@@ -305,17 +306,19 @@ def _within_step(lam: np.ndarray, eta_k: np.ndarray, s: np.ndarray, c) -> np.nda
     (:class:`HermiteHold`); arrays broadcast.
 
     ``g(s) = int_0^s exp(lam (s - u)) p(u) du = sum_m c_m m! s^(m+1) phi_(m+1)(lam s)``. For
-    ``|lam s| < 1`` (the usual case) the same ``g`` by its Taylor series at 0, with one
+    ``|lam s| < 2`` (the usual case) the same ``g`` by its Taylor series at 0, with one
     function ``phi_4``: ``g' = lam g + p``, ``g(0) = 0`` give ``g^(n)(0) = d_n`` with
     ``d_1 = c_0``, ``d_2 = lam d_1 + c_1``, ``d_3 = lam d_2 + 2 c_2``,
     ``d_4 = lam d_3 + 6 c_3`` and ``d_n = lam^(n-4) d_4`` above (the fourth derivative of
     the cubic ``p`` is 0), so ``g = d_1 s + d_2 s^2/2 + d_3 s^3/6 + d_4 s^4 phi_4(lam s)``:
-    the terms of the ``phi_k`` form collected by powers of ``s``.
+    the terms of the ``phi_k`` form collected by powers of ``s``, each at most
+    ``|c_0 s| |lam s|^(n-1) / n!`` and ``phi_4`` a series of terms no larger than its first
+    for ``|lam s| < 2``: no cancellation there.
     """
     z = lam * s
     r = float(np.max(np.abs(z), initial=0.0))
     ps = ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
-    if r < 1.0:
+    if r < 2.0:
         d2 = lam * c[0] + c[1]
         d3 = lam * d2 + 2.0 * c[2]
         d4 = lam * d3 + 6.0 * c[3]

@@ -808,11 +808,13 @@ def moving_peaks(
     p_on, d_on = deck_modal_loads(
         s.basis, load, fs[rec], v[rec], k * h[rec], t_d[rec], startup, ramp_time, free_end_fade
     )
-    cols = rec[:, None] * n_m + np.arange(n_m)  # record j's oscillators: j n_m .. j n_m + n_m - 1
-    p = np.zeros((n_last, n_f * n_m))
+    p = np.zeros((n_last, n_f * n_m))  # record j's oscillators: j n_m .. j n_m + n_m - 1
     d_minus = np.zeros_like(p)
-    p[k[:, None], cols] = p_on
-    d_minus[k[:, None], cols] = d_on
+    start = 0
+    for j, n in enumerate(n_on):
+        p[:n, j * n_m : (j + 1) * n_m] = p_on[start : start + n]
+        d_minus[:n, j * n_m : (j + 1) * n_m] = d_on[start : start + n]
+        start += n
     # the walker has left: the right-limit derivative at t_d and after is zero
     d_plus = np.where(samples[:, None] >= np.repeat(n_cross, n_m)[None, :], 0.0, d_minus)
 

@@ -55,9 +55,13 @@ def harmonic_sum_and_derivative(
     powers = [z]
     for _ in range(1, max(orders)):
         powers.append(powers[-1] * z)
-    zi = np.stack([powers[i - 1] for i in orders], axis=1)  # (n_t, n_harmonics)
     c = amp * np.exp(1j * phs)
-    return (zi @ c).real, w * (zi @ (1j * np.array(orders, dtype=float) * c)).real
+    f, df = np.zeros(z.shape), np.zeros(z.shape)
+    for i, ci in zip(orders, c, strict=True):  # Re(c z^i) and Re(j i c z^i) = -i Im(c z^i)
+        zr, zj = powers[i - 1].real, powers[i - 1].imag
+        f += ci.real * zr - ci.imag * zj
+        df -= i * (ci.real * zj + ci.imag * zr)
+    return f, w * df
 
 
 def half_cosine_fade(
@@ -191,10 +195,10 @@ def deck_modal_loads(
     env = half_cosine_fade(t, 0.0, t_d, fades) if free_end_fade and _free_ends(basis) else None
     f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env)
     e, xi = mesh.locate(np.minimum(speed * t, mesh.model.total_length))
-    c = element_cubics(basis)
+    c = [np.take(cm, e, axis=0) for cm in element_cubics(basis)]  # row gathers (take: fast)
     xi = xi[:, None]
-    phi = ((c[3][e] * xi + c[2][e]) * xi + c[1][e]) * xi + c[0][e]  # Horner in xi
-    slope = (c[6][e] * xi + c[5][e]) * xi + c[4][e]
+    phi = ((c[3] * xi + c[2]) * xi + c[1]) * xi + c[0]  # Horner in xi
+    slope = (c[6] * xi + c[5]) * xi + c[4]
     return phi * f[:, None], phi * df[:, None] + slope * (speed * f)[:, None]
 
 
