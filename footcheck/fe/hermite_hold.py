@@ -46,7 +46,7 @@ def _series_terms(r: float, kmax: int) -> int:
 
 
 def _phi_series(z: np.ndarray, r: float, k: int) -> np.ndarray:
-    """``phi_k(z)`` for ``|z| <= r < 1``: its Taylor series by Horner's rule,
+    """``phi_k(z)`` for ``|z| <= r < 2``: its Taylor series by Horner's rule,
     :func:`_series_terms` ``(r, k)`` terms (truncation < 1e-17)."""
     ser = np.zeros_like(z)
     for j in range(_series_terms(r, k) - 1, -1, -1):

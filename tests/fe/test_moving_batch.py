@@ -149,3 +149,29 @@ def test_more_modes_that_add_none_return_the_base_record():
         response.ANALYSES.update(analyses)
     assert more is base
     assert more.peak_acceleration == pytest.approx(whole.peak_acceleration, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "model", [SPAN, THREE, CANTILEVERS], ids=["span", "3 spans", "cantilevers"]
+)
+def test_element_cubics_are_the_hermite_interpolation_of_the_modes(model):
+    # The walker's modal loads read the modes as cubics per element (Horner's rule); the
+    # reference is the mesh's own Hermite interpolation (Mesh.field_at, the shape functions
+    # on the element DOFs): same polynomial, so equal to round-off (1e-12 of the largest).
+    from footcheck.fe.response import fe_modes
+    from footcheck.fe.walking_force import deck_modal_loads, walker_force
+
+    _, basis = fe_modes(model, (), 8, None, "consistent", None, 13.2)
+    t = np.sort(np.random.default_rng(7).uniform(0.0, model.total_length / 1.5, 400))
+    p, d = deck_modal_loads(basis, LOAD, 1.8, 1.5, t, model.total_length / 1.5, "cutoff", 1.0)
+    env = None
+    if model is CANTILEVERS:  # fades at both free ends, as deck_modal_loads applies them
+        from footcheck.fe.walking_force import free_end_fades, half_cosine_fade
+
+        env = half_cosine_fade(t, 0.0, model.total_length / 1.5, free_end_fades(basis, 1.8, True))
+    f, df = walker_force(LOAD, 1.8, t, "cutoff", 1.0, True, env)
+    x = 1.5 * t
+    phi, slope = basis.shape_at(x), basis.shape_at(x, derivative=1)
+    want_p, want_d = phi * f[:, None], phi * df[:, None] + slope * (1.5 * f)[:, None]
+    assert np.abs(p - want_p).max() <= 1e-12 * np.abs(want_p).max()
+    assert np.abs(d - want_d).max() <= 1e-12 * np.abs(want_d).max()
