@@ -72,6 +72,7 @@ from footcheck.fe.peaks import refine_own_rows, refine_rows
 from footcheck.fe.walking_force import (
     deck_modal_loads,
     free_end_fades,
+    grid_phasor,
     walker_modal_loads,
     walker_speed,
 )
@@ -805,9 +806,12 @@ def moving_peaks(
     ]
     rec = np.repeat(np.arange(n_f), n_on)
     k = np.concatenate([samples[:n] for n in n_on])
+    angle = 2.0 * math.pi * fs * h
+    phasor = np.concatenate([grid_phasor(float(a), 0, n) for a, n in zip(angle, n_on, strict=True)])
     p_on, d_on = deck_modal_loads(
-        s.basis, load, fs[rec], v[rec], k * h[rec], t_d[rec], startup, ramp_time, free_end_fade
-    )
+        s.basis, load, fs[rec], v[rec], k * h[rec], t_d[rec], startup, ramp_time, free_end_fade,
+        phasor,
+    )  # fmt: skip
     p = np.zeros((n_last, n_f * n_m))  # record j's oscillators: j n_m .. j n_m + n_m - 1
     d_minus = np.zeros_like(p)
     start = 0
@@ -882,7 +886,10 @@ def _moving_record(
     """Grid acceleration (n_points, n_t) at the response points and the exact ``t -> a``
     of the walker crossing, through the modes of ``basis`` (linear: modes add up)."""
 
+    angle = 2.0 * math.pi * step_frequency * h
+
     def loads(k: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        run = k.size > 0 and int(k[-1]) - int(k[0]) + 1 == k.size  # a block: k[0], k[0] + 1, ...
         p, d_minus = walker_modal_loads(
             basis,
             load,
@@ -893,6 +900,7 @@ def _moving_record(
             ramp_time,
             with_derivative=True,
             free_end_fade=free_end_fade,
+            phasor=grid_phasor(angle, int(k[0]), k.size) if run else None,
         )
         # the walker has left: the right-limit derivative at t_d and after is zero
         d_plus = np.where((k >= n_cross)[:, None], 0.0, d_minus)

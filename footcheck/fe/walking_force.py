@@ -37,31 +37,45 @@ def walker_speed(step_frequency: float, speed: float | None, table: SpeedTable |
 
 
 def harmonic_sum_and_derivative(
-    load: WalkingLoad, step_frequency: float | np.ndarray, t: np.ndarray
+    load: WalkingLoad,
+    step_frequency: float | np.ndarray,
+    t: np.ndarray,
+    phasor: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``F(t) = sum_i A_i cos(i w t + p_i)`` (N) and ``F'(t)`` (N/s), one complex exponential per
     sample.
 
     With ``z = exp(j w t)`` (``w = 2 pi f_s``) every harmonic is a power ``z^i`` of the
     same phasor (integer orders), so ``F = Re(sum_i A_i e^(j p_i) z^i)`` and
-    ``F' = w Re(sum_i j i A_i e^(j p_i) z^i)``; the powers are built by repeated
+    ``F' = -w Im(sum_i i A_i e^(j p_i) z^i)``; the powers are built by repeated
     multiplication (round-off ~1e-16 per factor, no cos/sin per harmonic).
-    ``step_frequency`` is one value or one per sample (a batch of walkers).
+    ``step_frequency`` is one value or one per sample (a batch of walkers); ``phasor``,
+    ``z`` at ``t`` when the caller has it (:func:`grid_phasor` on a uniform grid).
     """
-    orders = [h.order for h in load.harmonics]
     amp, _, phs = load.components(1.0)
+    coef = {h.order: c for h, c in zip(load.harmonics, amp * np.exp(1j * phs), strict=True)}
     w = 2.0 * math.pi * np.asarray(step_frequency, dtype=float)
-    z = np.exp(1j * w * np.asarray(t, dtype=float))
-    powers = [z]
-    for _ in range(1, max(orders)):
-        powers.append(powers[-1] * z)
-    c = amp * np.exp(1j * phs)
-    f, df = np.zeros(z.shape), np.zeros(z.shape)
-    for i, ci in zip(orders, c, strict=True):  # Re(c z^i) and Re(j i c z^i) = -i Im(c z^i)
-        zr, zj = powers[i - 1].real, powers[i - 1].imag
-        f += ci.real * zr - ci.imag * zj
-        df -= i * (ci.real * zj + ci.imag * zr)
-    return f, w * df
+    z = np.exp(1j * w * np.asarray(t, dtype=float)) if phasor is None else phasor
+    power, total, weighted = z, 0.0, 0.0
+    for i in range(1, max(coef) + 1):
+        if i > 1:
+            power = power * z
+        if i in coef:
+            total = total + coef[i] * power
+            weighted = weighted + (i * coef[i]) * power
+    return np.real(total), -w * np.imag(weighted)
+
+
+def grid_phasor(angle: float, start: int, n: int) -> np.ndarray:
+    """``exp(j angle k)`` for the ``n`` integers ``k`` from ``start`` (samples ``t_k = k h``
+    of a uniform grid, ``angle = w h``), as ``exp(j angle (start + r q)) exp(j angle i)``
+    with ``k - start = r q + i``, ``i < r = ceil(sqrt(n))``: about ``2 sqrt(n)`` complex
+    exponentials instead of ``n``; the phase is rounded to ~eps ``|angle k|`` either way
+    (one product more)."""
+    r = math.isqrt(max(n - 1, 0)) + 1
+    fine = np.exp(1j * angle * np.arange(r))
+    coarse = np.exp(1j * angle * (start + r * np.arange(-(-n // r))))
+    return (coarse[:, None] * fine[None, :]).ravel()[:n]
 
 
 def half_cosine_fade(
@@ -101,14 +115,16 @@ def walker_force(
     ramp_time: float,
     with_derivative: bool,
     envelope: tuple[np.ndarray, np.ndarray] | None = None,
+    phasor: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Walking force ``F(t) r(t) e(t)`` (N) and optionally its time derivative (N/s).
 
     ``r`` is the half-cosine ramp for ``startup="ramp"``, else 1; ``e`` an optional
-    envelope ``(values, derivatives)`` at ``t`` (:func:`half_cosine_fade`).
+    envelope ``(values, derivatives)`` at ``t`` (:func:`half_cosine_fade`); ``phasor``
+    as for :func:`harmonic_sum_and_derivative` (with the derivative).
     """
     if with_derivative:
-        f, df = harmonic_sum_and_derivative(load, step_frequency, t)
+        f, df = harmonic_sum_and_derivative(load, step_frequency, t, phasor)
     else:
         amp, omg, phs = load.components(step_frequency)
         f, df = np.cos(np.multiply.outer(t, omg) + phs) @ amp, None
@@ -145,6 +161,7 @@ def walker_modal_loads(
     ramp_time: float,
     with_derivative: bool = False,
     free_end_fade: bool = True,
+    phasor: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """Modal forces ``p_n(t) = phi_n(v t) F(t) r(t) e(t)`` (N/sqrt(kg)), zero once the walker
     has left, and optionally ``dp_n/dt = (F r e)' phi_n + F r e v phi_n'`` (left limits).
@@ -152,7 +169,8 @@ def walker_modal_loads(
     ``e`` fades the force in or out over one step period where the walker enters or leaves
     at a free end (``free_end_fade``; :func:`half_cosine_fade`).
     ``t`` must be increasing (the walker is on the bridge for a leading run of samples).
-    With the derivative, :func:`deck_modal_loads` on that run.
+    With the derivative, :func:`deck_modal_loads` on that run (``phasor``, given, is
+    ``exp(2 pi j f_s t)`` at ``t``: :func:`harmonic_sum_and_derivative`).
     """
     total = basis.system.mesh.model.total_length
     t_d = crossing_time(total, speed)
@@ -167,8 +185,9 @@ def walker_modal_loads(
         return p, None
     d = np.zeros_like(p)
     p[:n_on], d[:n_on] = deck_modal_loads(
-        basis, load, step_frequency, speed, t[:n_on], t_d, startup, ramp_time, free_end_fade
-    )
+        basis, load, step_frequency, speed, t[:n_on], t_d, startup, ramp_time, free_end_fade,
+        None if phasor is None else phasor[:n_on],
+    )  # fmt: skip
     return p, d
 
 
@@ -182,18 +201,20 @@ def deck_modal_loads(
     startup: str,
     ramp_time: float,
     free_end_fade: bool = True,
+    phasor: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``p_n = phi_n(v t) F r e`` and ``dp_n/dt = (F r e)' phi_n + F r e v phi_n'`` (left
     limits) at times ``t`` (any order) with the walker on the deck, ``t <= t_d``.
 
     ``step_frequency``, ``speed`` and the exit time ``t_d`` are one value or one per
     sample: samples of several walkers (step frequencies) are then evaluated in one pass.
-    ``phi_n`` and ``phi_n'`` are the element cubics of the modes (:func:`element_cubics`).
+    ``phi_n`` and ``phi_n'`` are the element cubics of the modes (:func:`element_cubics`);
+    ``phasor`` as for :func:`harmonic_sum_and_derivative`.
     """
     mesh = basis.system.mesh
     fades = free_end_fades(basis, step_frequency, free_end_fade)
     env = half_cosine_fade(t, 0.0, t_d, fades) if free_end_fade and _free_ends(basis) else None
-    f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env)
+    f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env, phasor)
     e, xi = mesh.locate(np.minimum(speed * t, mesh.model.total_length))
     c = [np.take(cm, e, axis=0) for cm in element_cubics(basis)]  # row gathers (take: fast)
     xi = xi[:, None]

@@ -175,3 +175,29 @@ def test_element_cubics_are_the_hermite_interpolation_of_the_modes(model):
     want_p, want_d = phi * f[:, None], phi * df[:, None] + slope * (1.5 * f)[:, None]
     assert np.abs(p - want_p).max() <= 1e-12 * np.abs(want_p).max()
     assert np.abs(d - want_d).max() <= 1e-12 * np.abs(want_d).max()
+
+
+def test_harmonic_sum_on_a_grid_phasor_is_eq1_and_its_derivative():
+    # F = P sum alpha_i cos(2 pi i f_s t + phi_i) (paper, Eq. 1: WalkingLoad.force) and
+    # F' = -P sum alpha_i 2 pi i f_s sin(...), written out here; the grid phasor
+    # exp(j w h k) = exp(j w t_k) to the phase rounding (~eps w t, 1e-13 at 90 s).
+    from footcheck.fe.walking_force import grid_phasor, harmonic_sum_and_derivative
+
+    f_s, h, start, n = 1.87, 0.0123, 37, 7000
+    t = np.arange(start, start + n) * h
+    z = grid_phasor(2 * np.pi * f_s * h, start, n)
+    assert np.abs(z - np.exp(2j * np.pi * f_s * t)).max() <= 1e-12
+    want = LOAD.force(t, f_s)
+    want_d = -sum(
+        LOAD.amplitude(g)
+        * 2
+        * np.pi
+        * g.order
+        * f_s
+        * np.sin(2 * np.pi * g.order * f_s * t + g.phase)
+        for g in LOAD.harmonics
+    )
+    for phasor in (None, z):
+        got, got_d = harmonic_sum_and_derivative(LOAD, f_s, t, phasor)
+        assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+        assert np.abs(got_d - want_d).max() <= 1e-12 * np.abs(want_d).max()
