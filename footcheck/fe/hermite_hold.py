@@ -66,17 +66,20 @@ def phi_functions(z: np.ndarray | complex, kmax: int = 4) -> np.ndarray:
     ``phi_0 = exp(z)``, stable for ``|z| >= 1``.
     """
     z = np.asarray(z, dtype=complex)
-    out = np.empty(z.shape + (kmax,), dtype=complex)
     mag = np.abs(z)
+    r = float(np.max(mag, initial=0.0))
     small = mag < 1.0
-    zs = np.where(small, z, 0.0)
-    zl = np.where(small, 1.0, z)
-    small_phi = [_phi_series(zs, float(np.max(mag, where=small, initial=0.0)), kmax)]
+    zs = z if r < 1.0 else np.where(small, z, 0.0)
+    small_phi = [
+        _phi_series(zs, r if r < 1.0 else float(np.max(mag, where=small, initial=0.0)), kmax)
+    ]
     for k in range(kmax, 1, -1):
         small_phi.append(zs * small_phi[-1] + 1.0 / math.factorial(k - 1))
     small_phi.reverse()  # phi_1 .. phi_kmax
-    if np.all(small):  # the usual case (steps well below a period): series only
+    if r < 1.0:  # the usual case (steps well below a period): series only
         return np.stack(small_phi, axis=-1)
+    out = np.empty(z.shape + (kmax,), dtype=complex)
+    zl = np.where(small, 1.0, z)
     prev = np.exp(zl)
     for k in range(1, kmax + 1):
         prev = (prev - 1.0 / math.factorial(k - 1)) / zl
@@ -260,7 +263,7 @@ class HermiteHold:
         if t is None:
             return np.imag(self.eta * lam**2) / wd + self.loads(np.arange(n_t))[0]
         t = np.asarray(t, dtype=float)
-        k = np.clip(np.floor(t / self.h).astype(int), 0, n_t - 2)
+        k = np.minimum(np.maximum(np.floor(t / self.h).astype(int), 0), n_t - 2)  # np.clip
         if self.samples is not None:
             p_all, dp_all, dm_all = self.samples
             i0, i1 = k, k + 1
@@ -268,7 +271,7 @@ class HermiteHold:
             ks, where = np.unique(np.concatenate([k, k + 1]), return_inverse=True)
             p_all, dp_all, dm_all = self.loads(ks)
             i0, i1 = where[: k.size], where[k.size :]
-        s = np.clip(t - k * self.h, 0.0, self.h)[:, None]
+        s = np.minimum(np.maximum(t - k * self.h, 0.0), self.h)[:, None]
         c = hold_coefficients(p_all[i0], p_all[i1], dp_all[i0], dm_all[i1], self.h)
         return _within_step(lam, self.eta[k], s, c)
 
