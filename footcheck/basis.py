@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from footcheck.arrays import unique_sorted
 from footcheck.dynamics.damping import ModeDamping
 from footcheck.fe.beam import BeamModel, assemble, mesh_beam
 from footcheck.fe.modal import ModalBasis, generalised_mass, modal_analysis
@@ -179,7 +180,7 @@ def _unit_max_scale(basis: ModalBasis) -> np.ndarray:
         np.linspace(a, b, SAMPLES_PER_ELEMENT + 1)
         for a, b in zip(nodes[:-1], nodes[1:], strict=True)
     ]
-    x = np.unique(np.concatenate(pieces))
+    x = unique_sorted(np.concatenate(pieces))
     phi = basis.shape_at(x)
     k = np.argmax(np.abs(phi), axis=0)
     return phi[k, np.arange(phi.shape[1])]

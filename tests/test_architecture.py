@@ -49,7 +49,7 @@ def test_core_module_is_pure(path):
 #: Layers of the core, lowest first: a module may import only from its own layer or below
 #: (data flows YAML -> spec -> problem -> solvers -> checks -> report -> render -> CLI).
 LAYERS = {
-    0: {"__init__", "capabilities", "units", "errors", "provenance", "execute", "lazy"},
+    0: {"__init__", "arrays", "capabilities", "units", "errors", "provenance", "execute", "lazy"},
     1: {"dynamics", "loads", "criteria"},
     2: {"fe", "spectrum", "spec"},
     3: {"basis", "codes", "config"},

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from footcheck.arrays import unique_sorted
 from footcheck.loads.walking import Harmonic, WalkingLoad
 
 
@@ -129,7 +130,7 @@ def candidate_step_frequencies(f1: float, load: WalkingLoad, n_grid: int = 61) -
     """A coarse grid over the walking range, plus its ends and every exact resonance f1/i."""
     lo, hi = load.step_range
     res = [f1 / h.order for h in load.harmonics if lo <= f1 / h.order <= hi]
-    return np.unique(np.concatenate([np.linspace(lo, hi, n_grid), res]))
+    return unique_sorted(np.concatenate([np.linspace(lo, hi, n_grid), res]))
 
 
 #: A mode for the screen of :func:`maximise_over_range`: (natural frequency Hz, damping
@@ -179,7 +180,7 @@ def _screened_candidates(
     right = np.concatenate([values[1:], [-np.inf]])
     crest = np.flatnonzero((values >= left) & (values >= right) & (values >= keep * values.max()))
     crest = crest[np.argsort(-values[crest])][:n_candidates]
-    return np.unique(np.concatenate([[0, grid.size - 1], crest]))
+    return unique_sorted(np.concatenate([[0, grid.size - 1], crest]))
 
 
 def _search_grid(
@@ -198,7 +199,7 @@ def _search_grid(
     if modes is None:
         return grid, None
     res = [f / h.order for f, _, _ in modes for h in load.harmonics]
-    grid = np.unique(np.concatenate([grid, [r for r in res if lo <= r <= hi]]))
+    grid = unique_sorted(np.concatenate([grid, [r for r in res if lo <= r <= hi]]))
     screen = steady_state_screen(grid, load, modes, coherent)
     keep = _screened_candidates(grid, screen, n_candidates, screen_keep)
     return grid[keep], screen[keep]

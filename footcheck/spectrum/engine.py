@@ -26,10 +26,10 @@ docs/method-spectrum.md for the error budget.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from footcheck.arrays import median, unique_sorted
 from footcheck.dynamics.sdof import steady_state_duration
 from footcheck.loads.step_frequency import governing_harmonic, resonant_step_frequency
 from footcheck.loads.walking import WalkingLoad, murray_table2
@@ -131,7 +131,7 @@ def _batched(fun, n: int, key: np.ndarray, *arrays: np.ndarray):
     per cycle).
     """
     outs = None
-    for k in np.unique(key):
+    for k in unique_sorted(key):
         idx = np.flatnonzero(key == k)
         size = int(max(64, min(BATCH, BATCH_ELEMENTS // (24 * k))))
         for lo in range(0, idx.size, size):
@@ -511,6 +511,8 @@ def _spread(fun, idx: np.ndarray, workers: int):
     parts = [p for p in parts if p.size]
     if len(parts) == 1:
         return [(parts[0], fun(parts[0]))]
+    from concurrent.futures import ThreadPoolExecutor  # only here: 5 ms of start-up
+
     with ThreadPoolExecutor(max_workers=len(parts)) as ex:
         return list(zip(parts, ex.map(fun, parts), strict=True))
 
@@ -634,7 +636,7 @@ def spectrum_on_grid(
     j_all = np.arange(n_pts) % n_f
     zeta_of = np.repeat(z, n_f)
     orders = np.array([h.order for h in load.harmonics], dtype=float)
-    step = float(np.median(np.diff(f))) if n_f > 1 else ANCHOR_SPACING
+    step = median(np.diff(f)) if n_f > 1 else ANCHOR_SPACING
     every = int(np.clip(round(ANCHOR_SPACING / step), 1, ANCHOR_MAX_EVERY))
     every_mid = max(1, every // MID_SPLIT)
     anchor = np.ones(n_pts, dtype=bool)

@@ -69,10 +69,13 @@ def test_json_analysis_imports_only_the_json_renderer(tmp_path):
     # the renderer registry imports a format's module on use: a JSON report does not load
     # rich (text), the HTML/markdown document model or matplotlib (figures); a small bridge
     # needs no scipy (dense modes by numpy, scipy.sparse only above 400 DOF, scipy.linalg
-    # only for the Newmark cross-check)
+    # only for the Newmark cross-check); numpy.ma (np.unique/np.median import it: ~10 ms,
+    # footcheck.arrays instead) and concurrent.futures (the spectrum's threads, on use)
     out = str(tmp_path / "r.json")
     heavy = (
         "scipy",
+        "numpy.ma",
+        "concurrent.futures",
         *(() if _typer_imports_rich() else ("rich",)),  # typer < 0.17 imports rich itself
         "matplotlib",
         "pint",
