@@ -25,10 +25,11 @@ from footcheck import __version__
 
 EXIT_PASS, EXIT_FAIL, EXIT_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
-app = typer.Typer(
-    pretty_exceptions_enable=False,
-    help="Vertical walking-comfort design checks for footbridges.",
-)
+_APP = {
+    "pretty_exceptions_enable": False,
+    "help": "Vertical walking-comfort design checks for footbridges.",
+}
+app = typer.Typer(**_APP)
 
 
 class Format(str, Enum):
@@ -1932,10 +1933,31 @@ def main() -> None:
     sys.exit(_run(sys.argv[1:]))
 
 
+def _app_for(args: list[str]) -> typer.Typer:
+    """``app`` with only the command that ``args`` start with (and the root options):
+    typer builds the options of every registered command at each run, about 18 ms for the
+    eleven, though one runs. The whole app where no command comes first (``--help``,
+    ``--version``, nothing, a name it does not know), so that the group's help and errors
+    are typer's own."""
+    if not args or args[0].startswith("-"):
+        return app
+    chosen = [
+        c
+        for c in app.registered_commands
+        if (c.name or typer.main.get_command_name(c.callback.__name__)) == args[0]
+    ]
+    if len(chosen) != 1:
+        return app
+    one = typer.Typer(**_APP)
+    one.registered_callback = app.registered_callback
+    one.registered_commands = chosen
+    return one
+
+
 def _run(args: list[str]) -> int:
     """Run the app on ``args``; the exit code."""
     try:
-        code = app(args, prog_name="footcheck", standalone_mode=False)
+        code = _app_for(args)(args, prog_name="footcheck", standalone_mode=False)
     except typer.Exit as exc:
         return exc.exit_code
     except typer.Abort:
