@@ -313,7 +313,7 @@ def test_main_never_lets_an_exception_out(monkeypatch, capsys, exc, code, line) 
     def boom(*_, **__):
         raise exc
 
-    monkeypatch.setattr(footcheck.cli, "app", boom)
+    monkeypatch.setattr(footcheck.cli, "_app_for", lambda args: boom)  # the app that runs
     assert footcheck.cli._run(["analyse", "x.yaml"]) == code
     err = capsys.readouterr().err
     assert err.startswith(line) and err.count("\n") == 1
