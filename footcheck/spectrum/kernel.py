@@ -525,10 +525,12 @@ def modulated_peak(
         pp, pm, bs = pp * r, pm * np.conj(r), bs * zb
     out = best.max(axis=1)
     rows = np.arange(n)
+    t0 = []  # polished together: the period of each best phase's sample and its neighbours
     for jj in _top_local_maxima(best, n_polish):
         for dn in (-1.0, 0.0, 1.0):
             nj = np.clip(best_n[rows, jj] + dn, 0.0, np.maximum(n_max[rows, jj], 0.0))
-            t0 = nj * tau + s[rows, jj]
-            out = np.maximum(out, polish(t0, c, w, bcoef, lam, tau / m, dur))
+            t0.append(nj * tau + s[rows, jj])
+    if t0:
+        out = np.maximum(out, polish(np.stack(t0), c, w, bcoef, lam, tau / m, dur).max(axis=0))
     peak[i] = out
     return peak, bound, c_all
