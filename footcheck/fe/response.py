@@ -454,6 +454,21 @@ def _sampled(record: _StationaryRecord, parts: list[np.ndarray]) -> tuple[np.nda
     return time, values if index is None else values[:, index]
 
 
+def _stationary_setup(model, load, position, response_points, duration, **prep):
+    """The set-up of a stationary walker's response: the prepared model (:func:`prepare`,
+    ``prep`` its options), the walker's position, the record length (``duration``, by
+    default :func:`steady_state_duration` of mode 1) and the mode shapes at the walker and
+    at the response points ``(n_points, n_modes)``."""
+    if response_points is None and position is not None:
+        response_points = position
+    s = prepare(model, load, response_points, [] if position is None else [position], **prep)
+    xp = s.points[0] if position is None else float(position)
+    if duration is None:
+        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
+    phi_p = shapes_at_points(s.basis, (xp,))[0]
+    return s, xp, duration, phi_p, shapes_at_points(s.basis, s.points)
+
+
 def stationary_response(
     model: BeamModel,
     load: WalkingLoad,
@@ -501,29 +516,15 @@ def stationary_response(
     n_modes, cutoff_hz
         Mode selection; default the cut-off of :func:`~footcheck.fe.modal.default_cutoff_hz`.
     """
-    if response_points is None and position is not None:
-        response_points = position
-    s = prepare(
-        model,
-        load,
-        response_points,
-        [] if position is None else [position],
-        damping=damping,
-        startup=startup,
-        elements_per_span=elements_per_span,
-        max_element_length=max_element_length,
-        mass_matrix=mass_matrix,
-        n_modes=n_modes,
+    s, xp, duration, phi_p, phi_r = _stationary_setup(
+        model, load, position, response_points, duration,
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
         cutoff_hz=cutoff_hz,
-    )
-    xp = s.points[0] if position is None else float(position)
+    )  # fmt: skip
     amp, omg, phs = load.components(step_frequency)
-    if duration is None:
-        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
     if startup == "ramp" and not 0 < ramp_time < duration:
         raise ValueError(f"ramp_time must lie in (0, duration = {duration} s), got {ramp_time}")
-    phi_p = shapes_at_points(s.basis, (xp,))[0]
-    phi_r = shapes_at_points(s.basis, s.points)  # (n_points, n_modes)
     acc = _StationaryRecord(s.basis.omega, s.zeta, phi_p, phi_r, amp, omg, phs, startup, ramp_time)
 
     f_load = float(omg.max()) / (2 * math.pi)
@@ -582,28 +583,14 @@ def stationary_peaks(
     )  # fmt: skip
     if startup == "ramp" or fs.size == 0:
         return np.array([stationary_response(model, load, f, **kw).peak_acceleration for f in fs])
-    if response_points is None and position is not None:
-        response_points = position
-    s = prepare(
-        model,
-        load,
-        response_points,
-        [] if position is None else [position],
-        damping=damping,
-        startup=startup,
-        elements_per_span=elements_per_span,
-        max_element_length=max_element_length,
-        mass_matrix=mass_matrix,
-        n_modes=n_modes,
+    s, xp, duration, phi_p, phi_r = _stationary_setup(
+        model, load, position, response_points, duration,
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
         cutoff_hz=cutoff_hz,
-    )
-    xp = s.points[0] if position is None else float(position)
+    )  # fmt: skip
     amp, _, phs = load.components(1.0)
     omg = np.array([load.components(float(f))[1] for f in fs])  # (F, J)
-    if duration is None:
-        duration = steady_state_duration(float(s.zeta[0]), float(s.basis.omega[0]))
-    phi_p = shapes_at_points(s.basis, (xp,))[0]
-    phi_r = shapes_at_points(s.basis, s.points)
     terms = harmonic_terms(s.basis.omega, s.zeta, np.outer(phi_p, amp), omg, phs, phi_r)
     f_load = float(omg.max()) / (2 * math.pi)
     pieces = _batch_pieces(s.basis.frequencies, s.zeta, f_load, duration)
