@@ -36,6 +36,13 @@ def _typer_imports_rich() -> bool:
     return out.stdout.strip() == "True"
 
 
+def _numpy_imports_ma() -> bool:
+    """Whether ``import numpy`` alone loads numpy.ma (numpy 1.x does; 2.x on first use)."""
+    code = "import sys, numpy; print('numpy.ma' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    return out.stdout.strip() == "True"
+
+
 # --help is drawn by typer with rich (typer.rich_utils), so rich is allowed there; --version
 # must not load it unless the installed typer itself does on import
 @pytest.mark.parametrize(
@@ -74,7 +81,7 @@ def test_json_analysis_imports_only_the_json_renderer(tmp_path):
     out = str(tmp_path / "r.json")
     heavy = (
         "scipy",
-        "numpy.ma",
+        *(() if _numpy_imports_ma() else ("numpy.ma",)),
         "concurrent.futures",
         *(() if _typer_imports_rich() else ("rich",)),  # typer < 0.17 imports rich itself
         "matplotlib",
