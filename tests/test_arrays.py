@@ -34,12 +34,16 @@ def test_minus_zero_and_zero_are_one_value_as_in_numpy() -> None:
 
 
 def test_does_not_import_numpy_ma() -> None:
+    # numpy 2.x loads numpy.ma on first use (np.unique, np.median); 1.x with numpy itself
     import subprocess
     import sys
 
     code = (
         "import sys, numpy; from footcheck.arrays import median, unique_sorted; "
-        "unique_sorted([2.0, 1.0, 2.0]); median([1.0, 2.0]); print('numpy.ma' in sys.modules)"
+        "before = 'numpy.ma' in sys.modules; "
+        "unique_sorted([2.0, 1.0, 2.0]); median([1.0, 2.0]); "
+        "print(before, 'numpy.ma' in sys.modules)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    before, after = out.stdout.split()
+    assert after == before
