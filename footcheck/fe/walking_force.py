@@ -216,11 +216,23 @@ def deck_modal_loads(
     env = half_cosine_fade(t, 0.0, t_d, fades) if free_end_fade and _free_ends(basis) else None
     f, df = walker_force(load, step_frequency, t, startup, ramp_time, True, env, phasor)
     e, xi = mesh.locate(np.minimum(speed * t, mesh.model.total_length))
-    c = [np.take(cm, e, axis=0) for cm in element_cubics(basis)]  # row gathers (take: fast)
+    c = np.take(element_cubics(basis), e, axis=1)  # (7, n, n_modes): one gather
     xi = xi[:, None]
-    phi = ((c[3] * xi + c[2]) * xi + c[1]) * xi + c[0]  # Horner in xi
-    slope = (c[6] * xi + c[5]) * xi + c[4]
-    return phi * f[:, None], phi * df[:, None] + slope * (speed * f)[:, None]
+    # Horner in xi, in place: (n, n_modes) temporaries are large on a long deck
+    phi = c[3] * xi
+    for m in (2, 1, 0):
+        phi += c[m]
+        if m:
+            phi *= xi
+    slope = c[6] * xi
+    slope += c[5]
+    slope *= xi
+    slope += c[4]
+    slope *= (speed * f)[:, None]
+    d = phi * df[:, None]
+    d += slope
+    phi *= f[:, None]
+    return phi, d
 
 
 def _free_ends(basis: ModalBasis) -> bool:
