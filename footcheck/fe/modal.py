@@ -209,12 +209,14 @@ def _lowest_modes(
     n = system.n_dof
     k = n_modes if n_modes is not None else 8
     kk, mm = system.stiffness.tocsc(), system.mass.tocsc()
+    # ARPACK's own start vector is random: a fixed one makes a rerun's report byte-identical
+    v0 = np.random.default_rng(0).standard_normal(kk.shape[0])
     while True:
         want = min(k + 1, n - 2)  # one more than needed: the gap above the set is checked
         if want < k:
             return None
         try:
-            lam, vec = eigsh(kk, k=want, M=mm, sigma=0.0, which="LM")
+            lam, vec = eigsh(kk, k=want, M=mm, sigma=0.0, which="LM", v0=v0)
         except (ArpackError, ArpackNoConvergence, RuntimeError, ValueError):
             return None
         order = np.argsort(lam)

@@ -7,6 +7,7 @@ fixed-pinned 3.92660.
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -172,6 +173,27 @@ def test_sparse_modes_equal_dense_modes():
     assert np.allclose(cross, 1.0, atol=1e-8)
     assert np.allclose(b.shapes.T @ (m @ b.shapes), np.eye(b.n_modes), atol=1e-10)
     assert np.allclose(modal_analysis(s, n_modes=5).omega, w[:5], rtol=1e-7)
+
+
+def test_sparse_path_is_the_same_on_every_run():
+    # ARPACK starts from a random vector unless given one: footcheck gives a fixed one, so
+    # two solutions of the same large model (fresh processes, as two runs of the CLI) are
+    # bit-identical and a rerun's report is byte-identical (footcheck.provenance)
+    import subprocess
+    import sys
+
+    here = str(Path(__file__).parent)
+    code = (
+        f"import sys; sys.path.insert(0, {here!r}); from test_modal import twelve_spans; "
+        "from footcheck.fe.modal import modal_analysis; "
+        "b = modal_analysis(twelve_spans(), cutoff_hz=6.0); "
+        "print(b.omega.tobytes().hex(), b.shapes.tobytes().hex()[:4000])"
+    )
+    runs = [
+        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        for _ in range(2)
+    ]
+    assert runs[0].stdout == runs[1].stdout
 
 
 def test_sparse_path_first_mode_of_equal_spans_is_simply_supported():
