@@ -65,7 +65,7 @@ WARM_SAME = 0.005
 #: neighbours where both follow one resonance crest or settled on one range end. Between
 #: two neighbours (anchors or not) that follow one resonance crest the coarse candidates
 #: are the range ends and the resonances f / i only; between two settled on a range end
-#: also the grid within SETTLED_REACH of it, and that end is not zoomed
+#: also the grid within SETTLED_REACH of it (that end is zoomed as any other)
 MID_SPLIT = 8
 #: ... and between two that settled on one range end, the grid within this of that end
 #: (Hz; the detuned start-up crests of the default grid lie within 0.06 Hz of an end)
@@ -313,8 +313,8 @@ def warm_step_frequency(
     Where ``agreed`` (per point; both neighbours on one resonance crest, close by) only
     the range ends and the resonances ``f / i`` are coarse candidates. Where ``settled``
     (both neighbours' worst step frequency the same range end) those and the grid within
-    ``SETTLED_REACH`` of that end are, and a start at that end is not zoomed (the final
-    polish probes its inner side).
+    ``SETTLED_REACH`` of that end are; a start at that end is zoomed as any other (the
+    final polish also probes its inner side).
     """
     n_pts = frequency.size
     rows = np.arange(n_pts)
@@ -351,10 +351,10 @@ def warm_step_frequency(
     lo, hi = load.step_range
     # a crest at a range end is zoomed here as in the search from scratch (no parabola
     # through an end; a detuned start-up overshoot can rise again within a grid
-    # spacing); an inner one is walked to and refined by final_polish
+    # spacing), a settled end too (its neighbours' crest can have left the end by more
+    # than the final polish walks: up to 0.36 % lost on harmonics {1, 2} at 9.5 Hz);
+    # an inner one is walked to and refined by final_polish
     at_end = (best[0] <= lo) | (best[0] >= hi)
-    if settled is not None:
-        at_end &= ~(settled & (best[0] == xw))
     end = np.flatnonzero(at_end)
     x0, v0 = best[0][end], best[1][end]
     _zoom(evaluate, load, end, x0, v0, best, h_grid, step_tolerance)

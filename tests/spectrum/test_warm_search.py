@@ -119,3 +119,39 @@ def test_warm_search_where_crests_leave_a_range_end(zeta):
     warm = pseudo_force_spectrum(f, [zeta])
     ref = pseudo_force_spectrum(f, [zeta], search="exhaustive")
     np.testing.assert_allclose(warm.pseudo_force, ref.pseudo_force, rtol=TOL)
+
+
+def _load(orders, step_range):
+    """A walking load other than the default: the harmonics ``orders`` (DLF 0.4 for the
+    first given, 0.1 for the others, phase pi/2 after the first) on ``step_range``."""
+    from footcheck.loads.walking import Harmonic, WalkingLoad
+
+    harmonics = tuple(
+        Harmonic(n, 0.4 if k == 0 else 0.1, 0.0 if k == 0 else np.pi / 2)
+        for k, n in enumerate(orders)
+    )
+    return WalkingLoad(weight=700.0, harmonics=harmonics, step_range=step_range)
+
+
+@pytest.mark.parametrize(
+    ("orders", "step_range", "f", "zetas"),
+    [
+        # a crest that leaves the 2.3 Hz end by more than the final polish walks, between
+        # neighbours settled on that end (9.14-9.17 Hz and 9.50 Hz were 0.30-0.36 % low
+        # when such an end was not zoomed)
+        ((1, 2), (1.25, 2.3), np.round(np.arange(900, 961) / 100.0, 2), [0.005, 0.01]),
+        # harmonics 2 and 4 only: a crest 0.016 Hz inside the 1.6 Hz end (0.18 % low when
+        # settled ends were not zoomed: inside the budget, so coverage rather than a catch)
+        ((2, 4), (1.6, 2.4), np.round(np.arange(180, 196) / 100.0, 2), [0.01]),
+    ],
+)
+def test_warm_search_on_other_walking_loads(orders, step_range, f, zetas):
+    # one-sided: both are actual peaks |a(t)| at the step frequency each settles on, so
+    # the larger is the better estimate of the worst; here the warm search is up to
+    # 0.37 % above the search from scratch (9.16-9.17 Hz, zeta = 1 %), whose zoom of its
+    # best two coarse candidates misses that crest. It must never be below by more than
+    # the budget.
+    load = _load(orders, step_range)
+    warm = pseudo_force_spectrum(f, zetas, load=load)
+    ref = pseudo_force_spectrum(f, zetas, load=load, search="exhaustive")
+    assert np.all(warm.pseudo_force >= (1.0 - TOL) * ref.pseudo_force)
