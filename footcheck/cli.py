@@ -1595,9 +1595,13 @@ def spectrum(
     raise typer.Exit(EXIT_PASS)
 
 
-#: glibc's ``M_TOP_PAD`` (``<malloc.h>``): the bytes its allocator keeps at the top of the
-#: heap when it gives freed memory back to the system
-_M_TOP_PAD = -2
+#: glibc's ``M_TOP_PAD`` and ``M_MMAP_THRESHOLD`` (``<malloc.h>``): the bytes its allocator
+#: keeps at the top of the heap when it gives freed memory back to the system, and the
+#: size from which a block is mapped on its own (and unmapped when freed)
+_M_TOP_PAD, _M_MMAP_THRESHOLD = -2, -3
+#: the mapping threshold set with the pad: glibc's largest dynamic one on 64 bits (setting
+#: the pad freezes the dynamic threshold where it happens to be; this fixes it)
+_MMAP_THRESHOLD = 32 << 20
 #: what ``footcheck spectrum`` keeps (64 MiB): its engine allocates and frees many large
 #: temporaries, and without a pad each is returned to the system and faulted in again
 #: (``--f-step 0.001``: 431,938 page faults and 1.2 s of system time, 18,552 and 0.06 s with
@@ -1606,10 +1610,11 @@ SPECTRUM_HEAP_PAD = 64 << 20
 
 
 def _keep_heap_pages(pad: int) -> bool:
-    """Ask the C allocator to keep ``pad`` bytes at the heap top (glibc ``mallopt``,
-    ``M_TOP_PAD``), for this process only; True when it took the setting. Elsewhere
-    (another C library, another system) nothing changes and the results are the same:
-    this is a matter of speed only."""
+    """Ask the C allocator to keep ``pad`` bytes at the heap top and to map only blocks of
+    32 MiB and more on their own (glibc ``mallopt``, ``M_TOP_PAD`` and
+    ``M_MMAP_THRESHOLD``), for this process only; True when it took both settings.
+    Elsewhere (another C library, another system) nothing changes and the results are the
+    same: this is a matter of speed only."""
     if not sys.platform.startswith("linux"):
         return False
     try:
@@ -1619,7 +1624,7 @@ def _keep_heap_pages(pad: int) -> bool:
     except (OSError, AttributeError):
         return False
     mallopt.argtypes = [ctypes.c_int, ctypes.c_int]
-    return mallopt(_M_TOP_PAD, pad) == 1
+    return mallopt(_M_TOP_PAD, pad) == 1 and mallopt(_M_MMAP_THRESHOLD, _MMAP_THRESHOLD) == 1
 
 
 # ------------------------------------------------------------------ parallel runs

@@ -296,6 +296,7 @@ def warm_step_frequency(
     bracket_gap: float = 0.1,
     agreed: np.ndarray | None = None,
     settled: np.ndarray | None = None,
+    walked: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Worst step frequency of every point, started from its neighbours' worst ones.
 
@@ -314,7 +315,8 @@ def warm_step_frequency(
     the range ends and the resonances ``f / i`` are coarse candidates. Where ``settled``
     (both neighbours' worst step frequency the same range end) those and the grid within
     ``SETTLED_REACH`` of that end are; a start at that end is zoomed as any other (the
-    final polish also probes its inner side).
+    final polish also probes its inner side) unless ``walked`` (per point): then the
+    final polish's walk alone covers the shift of a crest between the neighbours.
     """
     n_pts = frequency.size
     rows = np.arange(n_pts)
@@ -351,10 +353,13 @@ def warm_step_frequency(
     lo, hi = load.step_range
     # a crest at a range end is zoomed here as in the search from scratch (no parabola
     # through an end; a detuned start-up overshoot can rise again within a grid
-    # spacing), a settled end too (its neighbours' crest can have left the end by more
-    # than the final polish walks: up to 0.36 % lost on harmonics {1, 2} at 9.5 Hz);
-    # an inner one is walked to and refined by final_polish
+    # spacing), a settled end too unless ``walked`` (a crest can have left the end
+    # between neighbours further apart than the final polish walks: up to 0.37 % lost on
+    # harmonics {1, 2} at 9.1-9.6 Hz on a 0.01 Hz grid); an inner one is walked to and
+    # refined by final_polish
     at_end = (best[0] <= lo) | (best[0] >= hi)
+    if walked is not None:
+        at_end &= ~(walked & (best[0] == xw))
     end = np.flatnonzero(at_end)
     x0, v0 = best[0][end], best[1][end]
     _zoom(evaluate, load, end, x0, v0, best, h_grid, step_tolerance)
@@ -583,6 +588,9 @@ def spectrum_on_grid(
                     step_tolerance=step_tolerance,
                     agreed=agreed,
                     settled=settled,
+                    # the crest at f / i moves by at most the neighbours' distance in f
+                    # (i >= 1): within the final polish's walk, the walk probes the end
+                    walked=settled & end_walked,
                 )
                 side = evaluator(part, search_samples_per_cycle, 3)
                 fs, peak, _ = final_polish(
@@ -639,6 +647,9 @@ def spectrum_on_grid(
     step = median(np.diff(f)) if n_f > 1 else ANCHOR_SPACING
     every = int(np.clip(round(ANCHOR_SPACING / step), 1, ANCHOR_MAX_EVERY))
     every_mid = max(1, every // MID_SPLIT)
+    # a settled range end is left to the final polish where the stage-1 neighbours are
+    # no further apart than its walk (0.016 Hz: the 0.001 Hz grid), zoomed elsewhere
+    end_walked = every_mid * step <= WARM_EXPAND * 2.0 * step_tolerance * (1.0 + 1e-9)
     anchor = np.ones(n_pts, dtype=bool)
     mid = anchor
     if rule == "worst" and search == "warm":
