@@ -314,9 +314,9 @@ def warm_step_frequency(
     Where ``agreed`` (per point; both neighbours on one resonance crest, close by) only
     the range ends and the resonances ``f / i`` are coarse candidates. Where ``settled``
     (both neighbours' worst step frequency the same range end) those and the grid within
-    ``SETTLED_REACH`` of that end are; a start at that end is zoomed as any other (the
-    final polish also probes its inner side) unless ``walked`` (per point): then the
-    final polish's walk alone covers the shift of a crest between the neighbours.
+    ``SETTLED_REACH`` of that end are; a start at that end is zoomed as any other unless
+    ``walked`` (per point): then the final polish's walk covers the shift of a crest
+    between the neighbours, and it probes that end's inner side.
     """
     n_pts = frequency.size
     rows = np.arange(n_pts)
@@ -580,6 +580,9 @@ def spectrum_on_grid(
                 if stage == 2:
                     w_mid, agreed, settled = warm_of(part, every_mid)
                     w = np.where((agreed | settled)[:, None], w_mid, w)
+                # a settled end left to the final polish: the crest at f / i moves by at
+                # most the neighbours' distance in f (i >= 1), within the polish's walk
+                walked = settled & end_walked
                 fs, peak, _ = warm_step_frequency(
                     search_eval,
                     freq[part],
@@ -588,9 +591,7 @@ def spectrum_on_grid(
                     step_tolerance=step_tolerance,
                     agreed=agreed,
                     settled=settled,
-                    # the crest at f / i moves by at most the neighbours' distance in f
-                    # (i >= 1): within the final polish's walk, the walk probes the end
-                    walked=settled & end_walked,
+                    walked=walked,
                 )
                 side = evaluator(part, search_samples_per_cycle, 3)
                 fs, peak, _ = final_polish(
@@ -601,7 +602,7 @@ def spectrum_on_grid(
                     load,
                     2.0 * step_tolerance,
                     walk=WARM_EXPAND,
-                    probe=None if settled is None else settled & ((fs <= lo) | (fs >= hi)),
+                    probe=walked & ((fs <= lo) | (fs >= hi)),  # the ends the search did not zoom
                 )
             else:  # searched from scratch
                 fs, peak, _ = worst_step_frequency(
