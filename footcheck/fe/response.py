@@ -385,17 +385,26 @@ class _StationaryRecord:
         return parts[0] if len(parts) == 1 else np.concatenate(parts, axis=1)
 
 
+def _fast_modes(
+    freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
+) -> list[tuple[float, float]]:
+    """``(t_alive, f)`` of each mode faster than the load: until when (s) its free
+    vibration is alive within the record (:func:`steady_state_duration`), and its
+    frequency (Hz)."""
+    return [
+        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
+        for f, z in zip(freqs_hz, zeta, strict=True)
+        if f > f_load
+    ]
+
+
 def _output_parts(
     freqs_hz: np.ndarray, zeta: np.ndarray, f_load: float, duration: float
 ) -> list[np.ndarray]:
     """The uniformly spaced pieces (and the end point) whose union is :func:`_output_grid`."""
     base = np.arange(0.0, duration, 1.0 / (SAMPLES_PER_PERIOD * f_load))
     parts = [base, np.array([duration])]
-    fast = [
-        (min(duration, float(steady_state_duration(z, 2 * math.pi * f))), float(f))
-        for f, z in zip(freqs_hz, zeta, strict=True)
-        if f > f_load
-    ]
+    fast = _fast_modes(freqs_hz, zeta, f_load, duration)
     start = 0.0
     for end in sorted({t for t, _ in fast}):
         f_top = max(f for t, f in fast if t >= end)  # alive over [start, end)
@@ -436,14 +445,7 @@ def _batch_pieces(
     then the end point. Their concatenation is sorted: no merge."""
     parts = _output_parts(freqs_hz, zeta, f_load, duration)
     base, end, fast = parts[0], parts[1], parts[2:]
-    t_fast = max(
-        (
-            min(duration, float(steady_state_duration(z, 2 * math.pi * f)))
-            for f, z in zip(freqs_hz, zeta, strict=True)
-            if f > f_load
-        ),
-        default=0.0,
-    )
+    t_fast = max((t for t, _ in _fast_modes(freqs_hz, zeta, f_load, duration)), default=0.0)
     return [*fast, base[np.searchsorted(base, t_fast) :], end]
 
 
@@ -575,20 +577,20 @@ def stationary_peaks(
     :func:`stationary_response` per step frequency.
     """
     fs = np.asarray(step_frequencies, dtype=float).ravel()
-    kw = dict(
-        position=position, response_points=response_points, damping=damping,
-        duration=duration, startup=startup, ramp_time=ramp_time,
-        elements_per_span=elements_per_span, max_element_length=max_element_length,
-        mass_matrix=mass_matrix, n_modes=n_modes, cutoff_hz=cutoff_hz,
-    )  # fmt: skip
-    if startup == "ramp" or fs.size == 0:
-        return np.array([stationary_response(model, load, f, **kw).peak_acceleration for f in fs])
-    s, xp, duration, phi_p, phi_r = _stationary_setup(
-        model, load, position, response_points, duration,
+    prep = dict(
         damping=damping, startup=startup, elements_per_span=elements_per_span,
         max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
         cutoff_hz=cutoff_hz,
     )  # fmt: skip
+    if startup == "ramp" or fs.size == 0:
+        kw = prep | dict(
+            position=position, response_points=response_points, duration=duration,
+            ramp_time=ramp_time,
+        )  # fmt: skip
+        return np.array([stationary_response(model, load, f, **kw).peak_acceleration for f in fs])
+    s, xp, duration, phi_p, phi_r = _stationary_setup(
+        model, load, position, response_points, duration, **prep
+    )
     amp, _, phs = load.components(1.0)
     omg = np.array([load.components(float(f))[1] for f in fs])  # (F, J)
     terms = harmonic_terms(s.basis.omega, s.zeta, np.outer(phi_p, amp), omg, phs, phi_r)
@@ -745,29 +747,14 @@ def moving_peaks(
     then small beside the work).
     """
     fs = np.asarray(step_frequencies, dtype=float).ravel()
-    kw = dict(
-        speed=speed, speed_table=speed_table, response_points=response_points,
-        damping=damping, startup=startup, ramp_time=ramp_time,
-        free_vibration_time=free_vibration_time, free_end_fade=free_end_fade,
-        force_tolerance=force_tolerance, resolve_modes=resolve_modes,
-        elements_per_span=elements_per_span, max_element_length=max_element_length,
-        mass_matrix=mass_matrix, n_modes=n_modes, cutoff_hz=cutoff_hz,
+    prep = dict(
+        damping=damping, startup=startup, elements_per_span=elements_per_span,
+        max_element_length=max_element_length, mass_matrix=mass_matrix, n_modes=n_modes,
+        cutoff_hz=cutoff_hz,
     )  # fmt: skip
     if fs.size == 0:
         return np.zeros(0)
-    s = prepare(
-        model,
-        load,
-        response_points,
-        [],
-        damping=damping,
-        startup=startup,
-        elements_per_span=elements_per_span,
-        max_element_length=max_element_length,
-        mass_matrix=mass_matrix,
-        n_modes=n_modes,
-        cutoff_hz=cutoff_hz,
-    )
+    s = prepare(model, load, response_points, [], **prep)
     v = np.array([walker_speed(float(f), speed, speed_table) for f in fs])
     t_d = np.array([crossing_time(model.total_length, x) for x in v])
     if startup == "ramp" and not np.all((0 < ramp_time) & (ramp_time < t_d)):
@@ -783,6 +770,12 @@ def moving_peaks(
     n_t = np.array([g[2] + 1 for g in steps])
     n_m, n_f, n_last = s.basis.n_modes, fs.size, int(n_t.max())
     if n_f * n_last * n_m > KEEP_SAMPLES:
+        kw = prep | dict(
+            speed=speed, speed_table=speed_table, response_points=response_points,
+            ramp_time=ramp_time, free_vibration_time=free_vibration_time,
+            free_end_fade=free_end_fade, force_tolerance=force_tolerance,
+            resolve_modes=resolve_modes,
+        )  # fmt: skip
         return np.array([moving_response(model, load, f, **kw).peak_acceleration for f in fs])
 
     # the walker on the deck, every record's samples in one pass (t_k = k h as the record's)
