@@ -14,7 +14,7 @@ with ``C1, C2`` meeting the state ``(x0, v0)`` at ``t0``. The phasors ``exp(i W_
 shared by every mode, so the steady part is one matrix product; the same formulas as the
 per-mode class (same values to round-off), without a Python loop over the modes.
 
-On a uniform grid ``t_k = t_s + k h`` (:meth:`ModalHarmonicResponse.combined_on_grid`) every
+On a uniform grid ``t_k = t_s + k h`` (:meth:`ExponentialSum.on_grid`) every
 term is ``D_m rho_m^k`` with ``rho_m = exp(mu_m h)``; with ``k = j B + i`` the powers are the
 products ``rho_m^(j B) rho_m^i`` of two short tables, so the record is one small real matrix
 product and about ``2 sqrt(n)`` complex exponentials per term instead of ``n``.
@@ -184,13 +184,6 @@ class ModalHarmonicResponse:
             self.omega, self.zeta, self.amplitude, self.w, self.phase, weights,
             self.t0, self.x0, self.v0,
         )  # fmt: skip
-
-    def combined_on_grid(
-        self, start: float, step: float, n: int, weights: np.ndarray
-    ) -> np.ndarray:
-        """:meth:`combined_acceleration` at the uniform times ``start + k step``,
-        ``k = 0 .. n - 1`` (shape (len(weights), n)): :meth:`ExponentialSum.on_grid`."""
-        return self.terms(weights).on_grid(start, step, n)
 
 
 def harmonic_terms(

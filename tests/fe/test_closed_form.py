@@ -77,14 +77,14 @@ def test_combined_acceleration_is_the_weighted_modal_sum(w):
 @pytest.mark.parametrize("w", [W, W_GENERAL], ids=["multiples", "general"])
 @pytest.mark.parametrize("n", [1, 2, 17, 2001])
 def test_uniform_grid_record_equals_the_record_at_those_times(w, n):
-    # combined_on_grid sums the same terms with rho^k = rho^(jB) rho^i instead of one
+    # on_grid sums the same terms with rho^k = rho^(jB) rho^i instead of one
     # exponential per time: equal to round-off of the phase (1e-12 of the largest value)
     vec = ModalHarmonicResponse(OMEGA, ZETA, AMP, w, PHASE, 0.7, 0.01, -0.02)
     weights = np.array([[0.3, -1.2, 0.05, 0.7], [1.0, 0.0, -0.4, 0.2]])
     start, step = 0.9, 30.0 / 2000
     t = start + step * np.arange(n)
     want = vec.combined_acceleration(t, weights)
-    got = vec.combined_on_grid(start, step, n, weights)
+    got = vec.terms(weights).on_grid(start, step, n)
     assert got.shape == (2, n)
     assert np.max(np.abs(got - want)) <= 1e-12 * np.max(np.abs(want))
 
