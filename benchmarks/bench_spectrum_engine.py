@@ -12,21 +12,14 @@ from __future__ import annotations
 
 import os
 import sys
-import time
+from pathlib import Path
 
 import numpy as np
 
 from footcheck.spectrum import pseudo_force_spectrum
 
-
-def best_of(fun, repeat: int):
-    walls, cpus, out = [], [], None
-    for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        out = fun()
-        walls.append(time.perf_counter() - t0)
-        cpus.append(time.process_time() - c0)
-    return min(walls), min(cpus), out
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_check import best_in_process as best_of  # noqa: E402  (best wall and CPU of N)
 
 
 def main() -> None:
