@@ -1,9 +1,9 @@
-"""footcheck.arrays: unique_sorted is numpy.unique for arrays without NaN."""
+"""footcheck.arrays: unique_sorted and median are numpy's for arrays without NaN; exp_powers."""
 
 import numpy as np
 import pytest
 
-from footcheck.arrays import median, unique_sorted
+from footcheck.arrays import exp_powers, median, unique_sorted
 
 
 @pytest.mark.parametrize("seed", range(5))
@@ -47,3 +47,18 @@ def test_does_not_import_numpy_ma() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     before, after = out.stdout.split()
     assert after == before
+
+
+@pytest.mark.parametrize("n", [1, 2, 7, 48, 97])
+def test_exp_powers_equal_the_exponentials_of_the_multiples(n) -> None:
+    # exp(m log_a) by the two-level table against numpy.exp of each multiple: the phase
+    # of m log_a is rounded either way, so they agree to ~ m |log_a| eps (a few 1e-15 here)
+    rng = np.random.default_rng(n)
+    log_a = -rng.uniform(0.0, 0.1, 6) + 1j * rng.uniform(-1.0, 1.0, 6)
+    m = np.arange(n)
+    want = np.exp(m[:, None] * log_a[None, :])
+    got = exp_powers(log_a, n)
+    assert got.shape == (n, 6)
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-13)
+    grid = log_a.reshape(2, 3)
+    np.testing.assert_allclose(exp_powers(grid, n), want.reshape(n, 2, 3), rtol=0, atol=1e-13)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from footcheck.arrays import exp_powers
 from footcheck.dynamics.recurrence import BLOCK_GROWTH, first_order_recurrence
 
 #: Default bound on the relative force-interpolation error of the moving-load integrator.
@@ -94,17 +95,6 @@ def hold_coefficients(p0, p1, d0, d1, h):
     return p0, d0, c2, c3
 
 
-def _powers(log_a: np.ndarray, n: int) -> np.ndarray:
-    """``exp(m log_a)`` for m < n (rows) and each column of ``log_a``, as
-    ``exp(q r log_a) exp(j log_a)`` with ``m = q r + j``, ``j < r = ceil(sqrt(n))``: about
-    ``2 sqrt(n)`` complex exponentials instead of ``n``, the same rounding of ``log_a``
-    carried (relative error ~ m |log_a| eps either way) and one product more."""
-    r = max(1, math.isqrt(n - 1) + 1) if n > 1 else 1
-    fine = np.exp(np.arange(r)[:, None] * log_a)  # (r, n_columns)
-    coarse = np.exp(np.arange(-(-n // r))[:, None] * (r * log_a))
-    return (coarse[:, None, :] * fine[None, :, :]).reshape(-1, log_a.size)[:n]
-
-
 class _BlockRecurrence:
     """``y[k] = a y[k-1] + u[k]`` from a given ``y[-1]`` (columns with their own ``a``), by
     the blocked cumulative sum of :func:`footcheck.dynamics.recurrence.first_order_recurrence`
@@ -122,8 +112,8 @@ class _BlockRecurrence:
         n = u.shape[0]
         if self.up.shape[0] < min(n, self.block):
             m = min(n, self.block)
-            self.up = _powers(np.log(self.a), m)  # a^m, relative error ~ m |log a| eps
-            self.down = _powers(-np.log(self.a), m)  # a^-m
+            self.up = exp_powers(np.log(self.a), m)  # a^m, relative error ~ m |log a| eps
+            self.down = exp_powers(-np.log(self.a), m)  # a^-m
         y = np.empty(u.shape, dtype=complex)
         for s in range(0, n, self.block):
             k = min(self.block, n - s)

@@ -36,7 +36,11 @@ polished by Newton steps on ``a'(t) = 0`` of the exact closed form.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from footcheck.arrays import exp_powers
 
 TWO_PI = 2.0 * np.pi
 
@@ -87,33 +91,28 @@ def acceleration_derivatives(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Acceleration and its first two time derivatives at one time ``t[r]`` per item.
 
-    ``Re(c e^{iwt})``, ``Re(i w c e^{iwt})``, ``Re(-w^2 c e^{iwt})`` in real arithmetic.
+    With ``g_k = c_k exp(i w_k t)`` and ``h = b exp(lam t)``: ``a = sum Re g_k + Re h``,
+    ``a' = -sum w_k Im g_k + Re(lam h)``, ``a'' = -sum w_k^2 Re g_k + Re(lam^2 h)``.
     ``t`` may carry leading axes (several times per item): ``t`` (..., n), ``c, w`` (n, k).
+    All components at once, (k, ..., n) arrays: a polish calls this on a few thousand
+    values, where the number of array operations, not their size, sets the cost.
     """
-    # one component at a time on (..., n) arrays; the sums in the order of a sum over k
-    cr, ci, w2 = c.real.T, c.imag.T, (w * w).T
-    # components at 1, 2, 3 ... times the first (a walking load's harmonics): their
-    # cos and sin from the first's by the angle-addition formulas, two functions in all
-    multiples = w.shape[1] > 1 and np.array_equal(w, w[:, :1] * np.arange(1, w.shape[1] + 1))
-    for k, wk in enumerate(w.T):
-        if not multiples:
-            ph = wk * t
-            cs, sn = np.cos(ph), np.sin(ph)
-        elif k == 0:
-            ph = wk * t
-            cs, sn = np.cos(ph), np.sin(ph)
-            c1, s1_ = cs, sn
-        else:
-            cs, sn = cs * c1 - sn * s1_, sn * c1 + cs * s1_
-        er = cr[k] * cs - ci[k] * sn
-        wei = wk * (cr[k] * sn + ci[k] * cs)
-        w2er = w2[k] * er
-        if k == 0:
-            s0, s1, s2 = er, wei, w2er
-        else:
-            s0 += er
-            s1 += wei
-            s2 += w2er
+    k = w.shape[1]
+    wt = w.T.reshape(k, *(1,) * (t.ndim - 1), -1)  # (k, 1.., n)
+    if k > 1 and np.array_equal(w, w[:, :1] * np.arange(1, k + 1)):
+        # components at 1, 2, 3 ... times the first (a walking load's harmonics): the
+        # powers of the first's phasor, one exponential in all
+        g = np.empty((k, *t.shape), dtype=complex)
+        g[0] = np.exp(1j * (wt[0] * t))
+        for j in range(1, k):
+            np.multiply(g[j - 1], g[0], out=g[j])
+    else:
+        g = np.exp(1j * (wt * t))
+    g *= c.T.reshape(wt.shape)
+    gr, gi = g.real, g.imag
+    s0 = gr.sum(axis=0)
+    s1 = (wt * gi).sum(axis=0)
+    s2 = ((wt * wt) * gr).sum(axis=0)
     h = b * np.exp(lam * t)
     lh = lam * h
     return s0 + h.real, lh.real - s1, (lam * lh).real - s2
@@ -150,62 +149,111 @@ def polish(
     return best
 
 
-def _slow_extreme(p, amp, beta, q, phi, n_max):
-    """max over integer n in [0, n_max] of |p + amp exp(-q n) cos(n phi + beta)|, slow phasor.
+#: Taylor coefficients of cos and sin about 0: for |d| <= SLOW_PHI = 0.5 the omitted
+#: terms are below 7.3e-19 (d^16 / 16!) and 2.3e-17 (d^15 / 15!), under half an ulp of 1
+_COS_TAYLOR = tuple((-1) ** k / math.factorial(2 * k) for k in range(8))
+_SIN_TAYLOR = tuple((-1) ** k / math.factorial(2 * k + 1) for k in range(7))
 
-    Arrays (m, M) for ``p, amp, beta, n_max``; (m, 1) for ``q, phi``. The candidates are
-    ``0``, ``n_max`` and the integers either side of the first crest of the envelope
-    ``exp(-q x) cos(x phi + beta)`` and of its negative (the second of each pair from the
-    first by one rotation: ``cos(x + phi) = cos x cos phi - sin x sin phi``). Returns
-    (values, n).
+
+def _cos_sin_small(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``cos d`` and ``sin d`` for ``|d| <= 0.5`` by their Taylor polynomials (Horner in d^2).
+
+    A third of the cost of ``numpy.cos`` and ``numpy.sin`` on this argument range, to 1 ulp.
+    """
+    d2 = d * d
+    c = np.full_like(d, _COS_TAYLOR[-1])
+    for a in _COS_TAYLOR[-2::-1]:
+        c *= d2
+        c += a
+    s = np.full_like(d, _SIN_TAYLOR[-1])
+    for a in _SIN_TAYLOR[-2::-1]:
+        s *= d2
+        s += a
+    s *= d
+    return c, s
+
+
+def _slow_rows(q: np.ndarray, phi: np.ndarray, bcoef: np.ndarray) -> dict[str, np.ndarray]:
+    """Per-item constants of :func:`_slow_candidates` (arrays of shape ``q.shape``).
+
+    The envelope ``exp(-q x) cos(x phi + beta)`` has its crests where the phase
+    ``x phi + beta`` is ``theta0 = atan2(phi, q) - sign(phi) pi / 2`` (mod 2 pi).
     """
     sg = np.where(phi >= 0.0, 1.0, -1.0)
-    inv_phi = 1.0 / np.maximum(np.abs(phi), 1e-300)
-    theta0 = np.arctan2(phi, q) - sg * (np.pi / 2)  # phase of the envelope's crests
-    best = np.cos(beta)  # n = 0
-    best *= amp
-    best += p
-    np.abs(best, out=best)
-    best_n = np.zeros_like(n_max)
+    theta0 = np.arctan2(phi, q) - sg * (np.pi / 2)
+    rho = np.exp(-q)
+    return {
+        "q": q,
+        "phi": phi,
+        "sg": sg,
+        "theta0": theta0,
+        "inv_phi": 1.0 / np.maximum(np.abs(phi), 1e-300),
+        "c0": np.cos(theta0),
+        "s0": np.sin(theta0),
+        "c1": rho * np.cos(theta0 + phi),
+        "s1": rho * np.sin(theta0 + phi),
+        "absb": np.abs(bcoef),
+    }
 
-    def take(v, n, ok=None):
-        up = v > best
-        if ok is not None:
-            up &= ok
-        np.copyto(best, v, where=up)
-        np.copyto(best_n, n, where=up)
 
-    v = n_max * phi
-    v += beta
-    np.cos(v, out=v)
-    v *= np.exp(-q * n_max)
-    v *= amp
+def _slow_candidates(el: dict[str, np.ndarray], row: dict[str, np.ndarray]):
+    """Candidate values ``|p + Re(b(s) z^n)|`` and periods ``n`` of the slow-phasor extreme.
+
+    The max over integer n in [0, n_max] of ``|p + amp exp(-q n) cos(n phi + beta)|``
+    (``amp exp(i beta) = b(s)``) is at ``0``, ``n_max`` or the integers either side of
+    the first crest ``x1`` of the envelope ``exp(-q x) cos(x phi + beta)`` or of its
+    negative (half a turn on). With ``n1 = floor(x1) = x1 - f`` the phase at ``n1`` is
+    ``theta0 - f phi`` (``|f phi| < |phi| <= SLOW_PHI``: :func:`_cos_sin_small`) and at
+    ``n1 + 1`` ``theta0 + phi - f phi``, so no trigonometric function of an element is
+    called. ``el`` holds element arrays (``p, br, bi`` = Re/Im b, ``beta, u, n_max`` and
+    ``zr, zi`` = Re/Im ``z^n_max``), ``row`` the per-item constants of :func:`_slow_rows`
+    broadcastable against them. Returns (values, periods): six arrays each, in the order
+    0, n_max, then n1 and n1 + 1 for the crest and for the negative one; a candidate past
+    ``n_max`` has the value ``-inf``.
+    """
+    p, br, bi, n_max = el["p"], el["br"], el["bi"], el["n_max"]
+    values = [np.abs(p + br)]  # n = 0
+    v = br * el["zr"]
+    v -= bi * el["zi"]
     v += p
-    take(np.abs(v, out=v), n_max)
-    cos_phi, sin_phi, rho = np.cos(phi), np.sin(phi), np.exp(-q)
-    # crest phase for the envelope and for its negative (half a turn on)
-    x = np.mod(sg * (theta0 - beta), TWO_PI)
-    for turn in (x, np.where(x >= np.pi, x - np.pi, x + np.pi)):
-        n1 = np.floor(turn * inv_phi)
-        np.minimum(n1, n_max, out=n1)
-        ang = n1 * phi
-        ang += beta
-        ea = np.exp(-q * n1)
-        ea *= amp
-        ca, sa = np.cos(ang), np.sin(ang)
-        v = ea * ca
-        v += p
-        take(np.abs(v, out=v), n1)
-        # n1 + 1 (where it is within the window; else n_max, already a candidate)
-        ca *= cos_phi
-        sa *= sin_phi
-        ca -= sa
-        ca *= ea
-        ca *= rho
-        ca += p
-        n1 += 1.0
-        take(np.abs(ca, out=ca), n1, n1 <= n_max)
-    return best, best_n
+    values.append(np.abs(v, out=v))  # n = n_max
+    periods = [np.zeros_like(n_max), n_max]
+    # crest phase of the envelope, x phi in [0, 2 pi): sign(phi) (theta0 - beta) mod 2 pi
+    y = row["theta0"] - el["beta"]
+    y *= row["sg"]
+    x = np.floor(y * (1.0 / TWO_PI))
+    x *= -TWO_PI
+    x += y
+    np.maximum(x, 0.0, out=x)
+    x_neg = x + np.pi  # the negative's crest, half a turn on
+    x_neg -= TWO_PI * (x >= np.pi)
+    cap = n_max + 1.0
+    for sign, turn in ((1.0, x), (-1.0, x_neg)):
+        x1 = turn * row["inv_phi"]
+        np.minimum(x1, cap, out=x1)  # beyond the window: not a candidate (and finite)
+        n1 = np.floor(x1)
+        x1 -= n1  # f
+        x1 *= row["phi"]  # f phi
+        cf, sf = _cos_sin_small(x1)
+        e = n1 + el["u"]
+        e *= -row["q"]
+        np.exp(e, out=e)
+        e *= sign * row["absb"]  # +-|B| exp(-q (n1 + s / tau))
+        a = row["c0"] * cf
+        a += row["s0"] * sf
+        a *= e
+        a += p
+        np.abs(a, out=a)
+        values.append(np.where(n1 <= n_max, a, -np.inf))
+        b = row["c1"] * cf
+        b += row["s1"] * sf
+        b *= e
+        b += p
+        np.abs(b, out=b)
+        n2 = n1 + 1.0
+        values.append(np.where(n2 <= n_max, b, -np.inf))
+        periods += [n1, n2]
+    return values, periods
 
 
 def _top_local_maxima(v: np.ndarray, k: int) -> list[np.ndarray]:
@@ -345,9 +393,9 @@ def _transient_peak(
     lam_tau = lam * tau
     q = -lam_tau.real
     phi = np.angle(np.exp(1j * lam_tau.imag))  # wrapped to (-pi, pi]
-    # b(s) = B exp(lambda s): modulus |B| exp(-zeta omega s), argument arg B + omega_d s
-    amp = np.abs(bcoef)[:, None] * np.exp(np.outer(-q, u))  # (n, m)
-    beta = np.angle(bcoef)[:, None] + np.outer(lam_tau.imag, u)
+    # b(s_j) = B exp(lambda s_j), s_j = u_j tau: the powers of exp(lambda tau / m)
+    b = exp_powers(lam_tau / m, m).T * bcoef[:, None]  # (n, m)
+    br, bi = np.ascontiguousarray(b.real), np.ascontiguousarray(b.imag)
     n_max = np.floor(duration[:, None] / tau[:, None] - u[None, :])
     valid = n_max >= 0
     n_max = np.maximum(n_max, 0.0)
@@ -358,19 +406,50 @@ def _transient_peak(
     slow = (np.abs(phi) <= SLOW_PHI) & (
         TWO_PI * q / np.maximum(np.abs(phi), 1e-300) >= (q**2 + phi**2) / 4
     )
+    slow_at = np.full(n, -1)  # position of an item among the slow ones
     if slow.any():
         i = np.flatnonzero(slow)
-        v, nn = _slow_extreme(p[i], amp[i], beta[i], q[i, None], phi[i, None], n_max[i])
+        slow_at[i] = np.arange(i.size)
+        row = _slow_rows(q[i], phi[i], bcoef[i])
+        nm = n_max[i]
+        # z^n_max: n_max is floor(T / tau) at u = 0 and at most one less at the other phases
+        top = nm[:, :1]
+        ztop, zlow = (np.exp(lam_tau[i, None] * k) for k in (top, top - 1.0))
+        zn = np.where(nm == top, ztop, zlow)
+        other = (nm != top) & (nm != top - 1.0)
+        if other.any():
+            zn[other] = np.exp(lam_tau[i, None] * nm)[other]
+        beta = np.angle(bcoef[i])[:, None] + np.outer(lam_tau[i].imag, u)
+        slow_el = {
+            "p": p[i],
+            "br": br[i],
+            "bi": bi[i],
+            "beta": beta,
+            "u": np.broadcast_to(u, nm.shape),
+            "n_max": nm,
+            "zr": zn.real,
+            "zi": zn.imag,
+        }
+        slow_row = {k: v[:, None] for k, v in row.items()}
+        values, _ = _slow_candidates(slow_el, slow_row)
+        v = values[0]
+        for x in values[1:]:
+            np.maximum(v, x, out=v)
         best[i] = np.where(valid[i], v, -np.inf)
-        best_n[i] = nn
+
+        def slow_periods(k: np.ndarray, jj: np.ndarray) -> np.ndarray:
+            # the best period of slow item k at phase jj: its candidates there again
+            el = {key: a[k, jj] for key, a in slow_el.items()}
+            vals, nn = _slow_candidates(el, {key: a[k] for key, a in row.items()})
+            pick = np.argmax(np.stack(vals), axis=0)
+            return np.take_along_axis(np.stack(nn), pick[None, :], axis=0)[0]
 
     # fast phasor: scan n in chunks on compact copies of the unfinished items
     active = np.flatnonzero(~slow)
     if active.size:
         reach = np.abs(bcoef[active])
         ap, aq, aphi = p[active], q[active], phi[active]
-        a_amp, a_beta = amp[active], beta[active]
-        br, bi = a_amp * np.cos(a_beta), a_amp * np.sin(a_beta)
+        br, bi = br[active], bi[active]
         a_nmax = np.where(valid[active], n_max[active], -1.0)
         a_best, a_bn, a_st = best[active], best_n[active], steady[active]
         # the scan of an item ends once its bound cannot reach the peak found so far or
@@ -407,6 +486,15 @@ def _transient_peak(
                 br, bi, a_nmax, a_best, a_bn = (x[keep] for x in (br, bi, a_nmax, a_best, a_bn))
                 a_st, top, a_fl = a_st[keep], top[keep], a_fl[keep]
 
+    def period_at(items: np.ndarray, jj: np.ndarray) -> np.ndarray:
+        # the best period of each item at its phase jj (the slow ones recomputed there)
+        out = best_n[items, jj]
+        k = slow_at[items]
+        on = k >= 0
+        if on.any():
+            out[on] = slow_periods(k[on], jj[on])
+        return out
+
     peak = best.max(axis=1)
     if floor is not None:
         # items that provably stay below the floor are not polished. Every t in [0, T]
@@ -428,7 +516,7 @@ def _transient_peak(
             if i.size:
                 out[i] = _polished(
                     best[i],
-                    best_n[i],
+                    lambda r, jj: period_at(i[r], jj),
                     n_max[i],
                     u,
                     tau[i],
@@ -441,19 +529,23 @@ def _transient_peak(
                     n_polish,
                 )
             return out
-    return _polished(best, best_n, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_polish)
+    return _polished(best, period_at, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_polish)
 
 
-def _polished(best, best_n, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_polish):
-    """``peak`` raised by Newton polish of the best samples (phases x periods)."""
+def _polished(best, period_at, n_max, u, tau, c, w, bcoef, lam, duration, peak, n_polish):
+    """``peak`` raised by Newton polish of the best samples (phases x periods).
+
+    ``period_at(items, phases)`` gives the period of each item's best sample at a phase.
+    """
     n, m = best.shape
     rows = np.arange(n)
     # the lobes of neighbouring periods are nearly equal near a beat crest: polish the
     # best sample's period and its two neighbours at each of the best phases (one call)
     t0 = []
     for jj in _top_local_maxima(best, n_polish):
+        n_best = period_at(rows, jj)
         for dn in (-1.0, 0.0, 1.0):
-            nj = np.clip(best_n[rows, jj] + dn, 0.0, n_max[rows, jj])
+            nj = np.clip(n_best + dn, 0.0, n_max[rows, jj])
             t0.append((nj + u[jj]) * tau)
     # and the window's end: a crest just before T can lie in a period whose sample at
     # the crest's phase is after T (the phase's last period is one earlier)
