@@ -47,8 +47,12 @@ COARSE_STEP = 0.05
 BATCH = 2048
 #: ... and items x phases per kernel call (a high natural frequency has many phases)
 BATCH_ELEMENTS = 2048 * 96
-#: spectrum points searched together (bounds the memory of the candidate tables)
-POINTS_PER_CHUNK = 1024
+#: spectrum points searched together (bounds the memory of the candidate tables). Each
+#: chunk costs its own kernel calls at every search step, whose fixed cost counts:
+#: measured on 2 cores (load ~0.8), `footcheck spectrum` 0.78 -> 0.70 s and
+#: `--f-step 0.001` 3.8 -> 2.8 s wall from 1024 to 8192 points, peak memory 59 -> 87 MB
+#: and 108 -> 158 MB; 16384 gave no more (and 189 MB on the fine grid)
+POINTS_PER_CHUNK = 8192
 #: worst-step-frequency searches: "warm" starts each point from its neighbours' worst
 #: step frequency, "exhaustive" searches every point from scratch
 SEARCHES = ("warm", "exhaustive")

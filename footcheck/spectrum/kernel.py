@@ -87,9 +87,10 @@ def modal_coefficients(
 
 
 def acceleration_derivatives(
-    t: np.ndarray, c: np.ndarray, w: np.ndarray, b: np.ndarray, lam: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Acceleration and its first two time derivatives at one time ``t[r]`` per item.
+    t: np.ndarray, c: np.ndarray, w: np.ndarray, b: np.ndarray, lam: np.ndarray, order: int = 2
+) -> tuple[np.ndarray, ...]:
+    """Acceleration and its first ``order`` (2, or 0 for the value alone) time derivatives
+    at one time ``t[r]`` per item.
 
     With ``g_k = c_k exp(i w_k t)`` and ``h = b exp(lam t)``: ``a = sum Re g_k + Re h``,
     ``a' = -sum w_k Im g_k + Re(lam h)``, ``a'' = -sum w_k^2 Re g_k + Re(lam^2 h)``.
@@ -111,9 +112,11 @@ def acceleration_derivatives(
     g *= c.T.reshape(wt.shape)
     gr, gi = g.real, g.imag
     s0 = gr.sum(axis=0)
+    h = b * np.exp(lam * t)
+    if order == 0:
+        return (s0 + h.real,)
     s1 = (wt * gi).sum(axis=0)
     s2 = ((wt * wt) * gr).sum(axis=0)
-    h = b * np.exp(lam * t)
     lh = lam * h
     return s0 + h.real, lh.real - s1, (lam * lh).real - s2
 
@@ -138,13 +141,16 @@ def polish(
     a0, a1, a2 = acceleration_derivatives(t, c, w, b, lam)
     best = np.abs(a0)
     tt = t.copy()
-    for _ in range(n_iter):
+    for it in range(n_iter):
         sgn = np.sign(a0)
         concave = sgn * a2 < 0
         dt = np.where(concave, -a1 / np.where(concave, a2, 1.0), 0.0)
         dt = np.clip(dt, -step, step)
         tt = np.clip(tt + dt, 0.0, t_max)
-        a0, a1, a2 = acceleration_derivatives(tt, c, w, b, lam)
+        if it == n_iter - 1:  # no step after this one: the value alone
+            (a0,) = acceleration_derivatives(tt, c, w, b, lam, order=0)
+        else:
+            a0, a1, a2 = acceleration_derivatives(tt, c, w, b, lam)
         best = np.maximum(best, np.abs(a0))
     return best
 
@@ -505,7 +511,7 @@ def _transient_peak(
         if at_end.any():
             e = np.flatnonzero(at_end)
             a_end[e] = np.abs(
-                acceleration_derivatives(duration[e], c[e], w[e], bcoef[e], lam[e])[0]
+                acceleration_derivatives(duration[e], c[e], w[e], bcoef[e], lam[e], order=0)[0]
             )
         curv = (np.abs(c) * w**2).sum(axis=1) + np.abs(bcoef) * np.abs(lam) ** 2
         cap = np.maximum(np.maximum(peak, tail), a_end) + curv * (tau / m) ** 2 / 8.0

@@ -92,3 +92,6 @@ def test_acceleration_derivatives_are_the_closed_form(orders):
         scale = (np.abs(c) * np.abs(w) ** i).sum(axis=1) + np.abs(b) * np.abs(lam) ** i
         # phases up to ~ 1e4 rad: rounding ~ 1e4 eps relative to the terms' size
         assert np.max(np.abs(x - y) / scale) < 1e-11
+    # the value alone (order 0) is the same value
+    (a0,) = kernel.acceleration_derivatives(t, c, w, b, lam, order=0)
+    np.testing.assert_array_equal(a0, got[0])

@@ -89,6 +89,19 @@ def test_result_does_not_depend_on_the_thread_count():
     np.testing.assert_array_equal(one.step_frequency, two.step_frequency)
 
 
+def test_result_does_not_depend_on_the_points_per_chunk(monkeypatch):
+    # a stage's points depend only on the stages before it, so searching them in chunks
+    # of 7 (several per stage, the last one short) gives the numbers of one chunk
+    from footcheck.spectrum import engine
+
+    f = np.round(np.arange(300, 461, 2) / 100, 2)
+    whole = pseudo_force_spectrum(f, (0.005, 0.02))
+    monkeypatch.setattr(engine, "POINTS_PER_CHUNK", 7)
+    chunked = pseudo_force_spectrum(f, (0.005, 0.02))
+    np.testing.assert_array_equal(whole.pseudo_force, chunked.pseudo_force)
+    np.testing.assert_array_equal(whole.step_frequency, chunked.step_frequency)
+
+
 @pytest.mark.parametrize(
     ("f0", "zeta"),
     [
