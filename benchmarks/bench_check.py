@@ -18,8 +18,9 @@ Sections
    processes and in-process; reference in-process: the 12 spans with the worst-f_s search
    ranking on full-accuracy responses (no reduced-accuracy moving-walker ranking).
 4. spectrum: the default spectrum (engine in-process on its default thread count and on
-   two threads, the text format in-process, the command as a process with csv and with
-   text output) and ``--f-step 0.001`` (command).
+   two threads, and in a child process with the heap setting of ``footcheck spectrum``;
+   the text format in-process, the command as a process with csv and with text output)
+   and ``--f-step 0.001`` (command).
 5. OpenSeesPy (optional: ``pip install openseespy``; on Debian it needs the system
    ``libblas3`` and ``liblapack3``): per paper bridge, footcheck's whole MDF check of the
    stationary walker (V1), step-frequency search and mesh convergence included, against
@@ -265,6 +266,34 @@ def section_spans(repeat: int) -> None:
     )
 
 
+#: The default spectrum's engine, best of N in-process, after the heap setting that
+#: `footcheck spectrum` makes (cli._keep_heap_pages); prints best wall and CPU seconds.
+ENGINE_AS_COMMAND = """
+import sys, time
+from footcheck import cli
+from footcheck.spectrum import pseudo_force_spectrum
+cli._keep_heap_pages(cli.SPECTRUM_HEAP_PAD)
+pseudo_force_spectrum()
+runs = []
+for _ in range(int(sys.argv[1])):
+    t0, c0 = time.perf_counter(), time.process_time()
+    pseudo_force_spectrum()
+    runs.append((time.perf_counter() - t0, time.process_time() - c0))
+print(min(r[0] for r in runs), min(r[1] for r in runs))
+"""
+
+
+def engine_as_command(repeat: int) -> tuple[float, float]:
+    """(best wall s, best CPU s) of the default spectrum engine under the command's heap setting."""
+    out = subprocess.run(
+        [sys.executable, "-c", ENGINE_AS_COMMAND, str(repeat)], capture_output=True, text=True
+    )
+    if out.returncode:
+        raise RuntimeError(f"engine under the command's heap setting failed: {out.stderr}")
+    wall, cpu = out.stdout.split()
+    return float(wall), float(cpu)
+
+
 def section_spectrum(repeat: int) -> None:
     """The engine in-process against the same engine searching every point from scratch;
     the default, ``--f-step 0.001`` and ``--moving --span 30`` commands; with ``--wide``
@@ -278,6 +307,11 @@ def section_spectrum(repeat: int) -> None:
     w, c, s = best_in_process(pseudo_force_spectrum, repeat)
     n = s.pseudo_force.size
     print(row(f"engine, default ({n} points)", w, c), verdict(w, TARGETS["spectrum engine"]))
+    # the engine as `footcheck spectrum` runs it: with the command's heap setting
+    # (cli._keep_heap_pages), in a child process (the setting holds for the whole process)
+    wh, ch = engine_as_command(repeat)
+    label = "engine, default, the command's heap setting"
+    print(row(label, wh, ch), verdict(wh, TARGETS["spectrum engine"]))
     # reference in the same run: every point searched from scratch (the search before
     # the warm start); both give the same ordinates to the search resolution
     exhaustive = partial(pseudo_force_spectrum, search="exhaustive")
