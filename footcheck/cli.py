@@ -1935,6 +1935,9 @@ def main() -> None:
     # footcheck's matrices are small: BLAS threads only add overhead (set before numpy loads)
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
+    # footcheck's models use no pydantic plugin; looking for them reads the entry points
+    # of every installed distribution when the first model is built (~20 ms of a run)
+    os.environ.setdefault("PYDANTIC_DISABLE_PLUGINS", "__all__")
     sys.exit(_run(sys.argv[1:]))
 
 

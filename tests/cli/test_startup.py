@@ -96,3 +96,31 @@ def test_json_analysis_imports_only_the_json_renderer(tmp_path):
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout.strip().splitlines()[-1]) == []
     assert json.loads(Path(out).read_text(encoding="utf-8"))["status"] == "pass"
+
+
+PLUGIN_PROBE = """
+import importlib.metadata, json, os, sys
+os.environ.pop("PYDANTIC_DISABLE_PLUGINS", None)
+asked = []
+real = importlib.metadata.entry_points
+def entry_points(**kw):
+    asked.append(kw.get("group"))
+    return real(**kw)
+importlib.metadata.entry_points = entry_points  # before pydantic binds the name
+sys.argv = ["footcheck", "validate", {path!r}]
+from footcheck.cli import main
+try:
+    main()
+except SystemExit:
+    pass
+print(json.dumps("pydantic" in asked))
+"""
+
+
+def test_pydantic_plugins_are_not_looked_for():
+    # footcheck's models use no pydantic plugin; pydantic's search for them reads every
+    # installed distribution's entry points (~20 ms of each run), so the CLI turns it off
+    code = PLUGIN_PROBE.format(path=PASS_FILE)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout.strip().splitlines()[-1]) is False
