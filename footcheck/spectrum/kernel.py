@@ -215,7 +215,8 @@ def _slow_candidates(el: dict[str, np.ndarray], row: dict[str, np.ndarray]):
     ``zr, zi`` = Re/Im ``z^n_max``), ``row`` the per-item constants of :func:`_slow_rows`
     broadcastable against them. Returns (values, periods): six arrays each, in the order
     0, n_max, then n1 and n1 + 1 for the crest and for the negative one; a candidate past
-    ``n_max`` has the value ``-inf``.
+    ``n_max`` has the value ``-inf``, that of an endless window's ``n_max`` (``zr, zi``
+    NaN) NaN.
     """
     p, br, bi, n_max = el["p"], el["br"], el["bi"], el["n_max"]
     values = [np.abs(p + br)]  # n = 0
@@ -422,9 +423,10 @@ def _transient_peak(
         top = nm[:, :1]
         ztop, zlow = (np.exp(lam_tau[i, None] * k) for k in (top, top - 1.0))
         zn = np.where(nm == top, ztop, zlow)
-        other = (nm != top) & (nm != top - 1.0)
+        other = (nm != top) & (nm != top - 1.0) & np.isfinite(nm)
         if other.any():
             zn[other] = np.exp(lam_tau[i, None] * nm)[other]
+        zn[np.isinf(nm)] = np.nan  # an endless window has no last period: no candidate
         beta = np.angle(bcoef[i])[:, None] + np.outer(lam_tau[i].imag, u)
         slow_el = {
             "p": p[i],
@@ -440,14 +442,14 @@ def _transient_peak(
         values, _ = _slow_candidates(slow_el, slow_row)
         v = values[0]
         for x in values[1:]:
-            np.maximum(v, x, out=v)
+            np.fmax(v, x, out=v)  # fmax: the NaN of an endless window's n_max is no value
         best[i] = np.where(valid[i], v, -np.inf)
 
         def slow_periods(k: np.ndarray, jj: np.ndarray) -> np.ndarray:
             # the best period of slow item k at phase jj: its candidates there again
             el = {key: a[k, jj] for key, a in slow_el.items()}
             vals, nn = _slow_candidates(el, {key: a[k] for key, a in row.items()})
-            pick = np.argmax(np.stack(vals), axis=0)
+            pick = np.argmax(np.nan_to_num(np.stack(vals), nan=-np.inf), axis=0)
             return np.take_along_axis(np.stack(nn), pick[None, :], axis=0)[0]
 
     # fast phasor: scan n in chunks on compact copies of the unfinished items

@@ -95,3 +95,27 @@ def test_acceleration_derivatives_are_the_closed_form(orders):
     # the value alone (order 0) is the same value
     (a0,) = kernel.acceleration_derivatives(t, c, w, b, lam, order=0)
     np.testing.assert_array_equal(a0, got[0])
+
+
+def test_mixed_endless_and_finite_windows_match_separate_calls():
+    # one call with the steady-state window (T = inf) beside finite ones gives each the
+    # value it has alone: nothing of the endless window leaks into the others
+    from footcheck.loads.walking import murray_table2
+    from footcheck.spectrum.engine import load_arrays
+
+    orders, force = load_arrays(murray_table2())
+    f = np.array([1.8, 2.0, 3.9, 4.1, 6.0, 8.0])
+    omega, zeta = kernel.TWO_PI * f, np.full(f.size, 0.01)
+    fs = np.array([1.8, 2.0, 1.95, 2.05, 2.0, 2.0])
+    finite = np.full(f.size, 60.0)
+    mixed = np.where(np.arange(f.size) % 2 == 0, np.inf, 60.0)
+    alone_finite, _, _ = kernel.periodic_peak(omega, zeta, fs, finite, orders, force)
+    alone_steady, _, _ = kernel.periodic_peak(
+        omega, zeta, fs, np.full(f.size, np.inf), orders, force
+    )
+    got, _, _ = kernel.periodic_peak(omega, zeta, fs, mixed, orders, force)
+    want = np.where(np.isinf(mixed), alone_steady, alone_finite)
+    assert np.all(np.isfinite(got))
+    # the endless items: the steady-state peak from below (the transient decays to it)
+    np.testing.assert_allclose(got[1::2], want[1::2], rtol=1e-12)
+    assert np.all(got[::2] >= want[::2] * (1 - 1e-12))
