@@ -98,6 +98,8 @@ def acceleration_derivatives(
     All components at once, (k, ..., n) arrays: a polish calls this on a few thousand
     values, where the number of array operations, not their size, sets the cost.
     """
+    if order not in (0, 2):
+        raise ValueError(f"order must be 0 or 2, got {order}")
     k = w.shape[1]
     wt = w.T.reshape(k, *(1,) * (t.ndim - 1), -1)  # (k, 1.., n)
     if k > 1 and np.array_equal(w, w[:, :1] * np.arange(1, k + 1)):
@@ -158,13 +160,15 @@ def polish(
 #: Taylor coefficients of cos and sin about 0: for |d| <= SLOW_PHI = 0.5 the omitted
 #: terms are below 7.3e-19 (d^16 / 16!) and 2.3e-17 (d^15 / 15!), under half an ulp of 1
 _COS_TAYLOR = tuple((-1) ** k / math.factorial(2 * k) for k in range(8))
-_SIN_TAYLOR = tuple((-1) ** k / math.factorial(2 * k + 1) for k in range(7))
+_SIN_TAYLOR = tuple((-1) ** k / math.factorial(2 * k + 1) for k in range(1, 7))
 
 
 def _cos_sin_small(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``cos d`` and ``sin d`` for ``|d| <= 0.5`` by their Taylor polynomials (Horner in d^2).
 
-    A third of the cost of ``numpy.cos`` and ``numpy.sin`` on this argument range, to 1 ulp.
+    About a third of the cost of ``numpy.cos`` and ``numpy.sin`` on this argument range;
+    within about an ulp of them (``sin d = d + d (d^2 (-1/6 + ...))``: the leading term
+    exact).
     """
     d2 = d * d
     c = np.full_like(d, _COS_TAYLOR[-1])
@@ -175,7 +179,9 @@ def _cos_sin_small(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     for a in _SIN_TAYLOR[-2::-1]:
         s *= d2
         s += a
+    s *= d2
     s *= d
+    s += d
     return c, s
 
 
@@ -194,6 +200,9 @@ def _slow_rows(q: np.ndarray, phi: np.ndarray, bcoef: np.ndarray) -> dict[str, n
         "sg": sg,
         "theta0": theta0,
         "inv_phi": 1.0 / np.maximum(np.abs(phi), 1e-300),
+        # a phasor that does not turn has no crest: e^{-q n} cos(beta) is monotone in n,
+        # so n = 0 and n_max are its candidates (the crest's phase identity needs phi != 0)
+        "turns": np.abs(phi) >= 1e-300,
         "c0": np.cos(theta0),
         "s0": np.sin(theta0),
         "c1": rho * np.cos(theta0 + phi),
@@ -251,14 +260,14 @@ def _slow_candidates(el: dict[str, np.ndarray], row: dict[str, np.ndarray]):
         a *= e
         a += p
         np.abs(a, out=a)
-        values.append(np.where(n1 <= n_max, a, -np.inf))
+        values.append(np.where((n1 <= n_max) & row["turns"], a, -np.inf))
         b = row["c1"] * cf
         b += row["s1"] * sf
         b *= e
         b += p
         np.abs(b, out=b)
         n2 = n1 + 1.0
-        values.append(np.where(n2 <= n_max, b, -np.inf))
+        values.append(np.where((n2 <= n_max) & row["turns"], b, -np.inf))
         periods += [n1, n2]
     return values, periods
 
@@ -419,13 +428,11 @@ def _transient_peak(
         slow_at[i] = np.arange(i.size)
         row = _slow_rows(q[i], phi[i], bcoef[i])
         nm = n_max[i]
-        # z^n_max: n_max is floor(T / tau) at u = 0 and at most one less at the other phases
+        # z^n_max: n_max is floor(T / tau) at u = 0 and one less at some other phases
+        # (0 <= u < 1; clipped to 0 where that is -1, with top = 0 then)
         top = nm[:, :1]
         ztop, zlow = (np.exp(lam_tau[i, None] * k) for k in (top, top - 1.0))
         zn = np.where(nm == top, ztop, zlow)
-        other = (nm != top) & (nm != top - 1.0) & np.isfinite(nm)
-        if other.any():
-            zn[other] = np.exp(lam_tau[i, None] * nm)[other]
         zn[np.isinf(nm)] = np.nan  # an endless window has no last period: no candidate
         beta = np.angle(bcoef[i])[:, None] + np.outer(lam_tau[i].imag, u)
         slow_el = {

@@ -65,7 +65,8 @@ def test_small_angle_cosine_and_sine_to_an_ulp():
     d = np.linspace(-kernel.SLOW_PHI, kernel.SLOW_PHI, 100001)
     c, s = kernel._cos_sin_small(d)
     assert np.max(np.abs(c - np.cos(d))) <= 2.3e-16  # two ulps of numbers near 1
-    assert np.max(np.abs(s - np.sin(d))) <= 1.2e-16
+    ulp = np.spacing(np.abs(np.sin(d)))
+    assert np.max(np.abs(s - np.sin(d)) / ulp) <= 2.0  # numpy's sin is itself ~1 ulp
     assert np.all(np.abs(s) <= np.abs(d))  # sin is below its argument (a term check)
 
 
@@ -116,6 +117,29 @@ def test_mixed_endless_and_finite_windows_match_separate_calls():
     got, _, _ = kernel.periodic_peak(omega, zeta, fs, mixed, orders, force)
     want = np.where(np.isinf(mixed), alone_steady, alone_finite)
     assert np.all(np.isfinite(got))
-    # the endless items: the steady-state peak from below (the transient decays to it)
-    np.testing.assert_allclose(got[1::2], want[1::2], rtol=1e-12)
+    np.testing.assert_allclose(got[1::2], want[1::2], rtol=1e-12)  # the finite ones
+    # the endless ones: not below the steady-state peak (the transient decays to it),
+    # and what a long finite window gives (3000 s: the transient is gone, e^-1885)
     assert np.all(got[::2] >= want[::2] * (1 - 1e-12))
+    long, _, _ = kernel.periodic_peak(omega, zeta, fs, np.full(f.size, 3000.0), orders, force)
+    np.testing.assert_allclose(got[::2], long[::2], rtol=1e-12)
+
+
+def test_a_phasor_that_does_not_turn_has_only_its_ends_as_candidates():
+    # q = phi = 0 (no decay, no turn) in an endless window: every period has the value
+    # |p + Re b|, so that is the maximum (the crest identity does not hold at phi = 0)
+    el, row, b, p, n_max, z = _slow_items(0, n=40)
+    row = {k: np.zeros_like(v) if k in ("q", "phi") else v for k, v in row.items()}
+    row = kernel._slow_rows(row["q"], row["phi"], np.full(row["q"].shape, 2.0 + 0j))
+    el["n_max"] = np.full(el["n_max"].shape, np.inf)
+    el["zr"], el["zi"] = np.full(el["p"].shape, np.nan), np.full(el["p"].shape, np.nan)
+    values, _ = kernel._slow_candidates(el, {k: v[:, None] for k, v in row.items()})
+    got = np.fmax.reduce(np.stack(values), axis=0)
+    np.testing.assert_array_equal(got, np.abs(el["p"] + el["br"]))
+
+
+def test_acceleration_derivatives_refuse_another_order():
+    with pytest.raises(ValueError, match="order"):
+        kernel.acceleration_derivatives(
+            np.zeros(1), np.ones((1, 1)), np.ones((1, 1)), np.ones(1), -np.ones(1), order=1
+        )
