@@ -272,7 +272,7 @@ ENGINE_AS_COMMAND = """
 import sys, time
 from footcheck import cli
 from footcheck.spectrum import pseudo_force_spectrum
-cli._keep_heap_pages(cli.SPECTRUM_HEAP_PAD)
+cli._keep_heap_pages(cli.HEAP_PAD)
 pseudo_force_spectrum()
 runs = []
 for _ in range(int(sys.argv[1])):

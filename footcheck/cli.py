@@ -958,6 +958,8 @@ def analyse(
         bridges, built, model_problems, locations = [], [], [], {}
         today = date.today()
         parallel = workers is not None or scheduler is not None
+        if not parallel:  # analysed in this process
+            _keep_heap_pages(HEAP_PAD)
         if parallel:  # the analyses on the execution layer, in file order
             spread, model_problems = _analyse_spread(
                 [(f, t, sp) for f, t, sp, _ in loaded], workers, scheduler
@@ -1559,7 +1561,7 @@ def spectrum(
             pseudo_force_spectrum,
         )
 
-        _keep_heap_pages(SPECTRUM_HEAP_PAD)
+        _keep_heap_pages(HEAP_PAD)
         try:
             with _NumericWarnings(debug):
                 if moving:
@@ -1602,11 +1604,14 @@ _M_TOP_PAD, _M_MMAP_THRESHOLD = -2, -3
 #: the mapping threshold set with the pad: glibc's largest dynamic one on 64 bits (setting
 #: the pad freezes the dynamic threshold where it happens to be; this fixes it)
 _MMAP_THRESHOLD = 32 << 20
-#: what ``footcheck spectrum`` keeps (64 MiB): its engine allocates and frees many large
-#: temporaries, and without a pad each is returned to the system and faulted in again
-#: (``--f-step 0.001``: 431,938 page faults and 1.2 s of system time, 18,552 and 0.06 s with
-#: the pad; peak memory 78 -> 87 MB; measured 2026-12-22)
-SPECTRUM_HEAP_PAD = 64 << 20
+#: what ``footcheck spectrum`` and ``footcheck analyse`` (in-process) keep (64 MiB): the
+#: spectrum engine and the FE walkers allocate and free many large temporaries, and
+#: without a pad each is returned to the system and faulted in again (``spectrum
+#: --f-step 0.001``: 431,938 page faults and 1.2 s of system time, 18,552 and 0.06 s with
+#: the pad, peak memory 78 -> 87 MB; ``analyse`` of 12 x 40 m spans: 80,000 -> 25,000
+#: faults, 1.55-1.65 -> 1.37-1.39 s wall, peak memory 137 MB either way; the paper's
+#: bridges: no difference; measured 2026-12-22)
+HEAP_PAD = 64 << 20
 
 
 def _keep_heap_pages(pad: int) -> bool:

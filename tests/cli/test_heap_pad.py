@@ -1,4 +1,5 @@
-"""The spectrum command's heap pad (cli._keep_heap_pages): fewer page faults, same values.
+"""The heap pad of the spectrum and analyse commands (cli._keep_heap_pages): fewer page
+faults, same values.
 
 The pad only changes how glibc's allocator returns freed memory to the system, so the
 check is on what it is for: a spectrum computed after it takes far fewer page faults
@@ -24,8 +25,8 @@ import resource, sys
 import numpy as np
 from footcheck.spectrum import pseudo_force_spectrum
 if int(sys.argv[1]):
-    from footcheck.cli import SPECTRUM_HEAP_PAD, _keep_heap_pages
-    assert _keep_heap_pages(SPECTRUM_HEAP_PAD)
+    from footcheck.cli import HEAP_PAD, _keep_heap_pages
+    assert _keep_heap_pages(HEAP_PAD)
 before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 r = pseudo_force_spectrum(np.round(np.arange(1.0, 10.0, 0.01), 6), [0.02])
 print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
@@ -42,7 +43,7 @@ def _run(pad: int) -> tuple[int, str]:
 
 
 def test_glibc_takes_the_setting() -> None:
-    assert cli._keep_heap_pages(cli.SPECTRUM_HEAP_PAD)
+    assert cli._keep_heap_pages(cli.HEAP_PAD)
 
 
 def test_the_pad_cuts_page_faults_and_changes_no_value() -> None:
@@ -51,3 +52,20 @@ def test_the_pad_cuts_page_faults_and_changes_no_value() -> None:
     assert values_pad == values_plain
     # measured 11,646 -> 2,896 faults (901 points, one damping ratio); half is a wide margin
     assert faults_pad < 0.5 * faults_plain
+
+
+@pytest.mark.parametrize(("workers", "called"), [(None, True), ("1", False)])
+def test_analyse_keeps_heap_pages_when_it_analyses_in_process(monkeypatch, workers, called):
+    # in-process the FE walkers' temporaries benefit as the spectrum's do (12 x 40 m spans:
+    # 80,000 -> 25,000 page faults); with -j the analyses run in worker processes
+    from pathlib import Path
+
+    from typer.testing import CliRunner
+
+    calls = []
+    monkeypatch.setattr(cli, "_keep_heap_pages", lambda pad: calls.append(pad) or True)
+    path = str(Path(__file__).resolve().parents[2] / "configs" / "paper" / "span-30m.yaml")
+    args = ["analyse", path, "-f", "json", "--no-config"] + (["-j", workers] if workers else [])
+    result = CliRunner().invoke(cli.app, args)
+    assert result.exit_code in (0, 1), result.output
+    assert calls == ([cli.HEAP_PAD] if called else [])
