@@ -40,7 +40,12 @@ from footcheck.loads.walking import WalkingLoad
 CUTOFF_FACTOR = 1.5
 
 #: Systems with more free DOFs than this solve for the wanted modes only (sparse path).
-DENSE_MAX_DOF = 400
+#: The crossover counts scipy.sparse.linalg's import, which only the sparse path makes:
+#: measured on 2 cores (2026-12-22), the dense solve takes 0.034 / 0.065 / 0.108 /
+#: 0.24 s at 373 / 493 / 600 / 800 DOFs, the sparse one ~0.04 s plus 0.2 s for the import
+#: once per process; at 500 the dense path is the cheaper for up to about 8 such models in
+#: one run (12 x 40 m spans, 493 DOFs: 1.50-1.79 -> 1.38-1.56 s for the whole process)
+DENSE_MAX_DOF = 500
 
 
 def default_cutoff_hz(load: WalkingLoad, factor: float = CUTOFF_FACTOR) -> float:
