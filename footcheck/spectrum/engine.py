@@ -78,8 +78,8 @@ SETTLED_REACH = 0.1
 WARM_EXPAND = 8
 #: grid points from which the default is two threads: below, the GIL hand-over between
 #: the small numpy operations costs more than the second core gains (measured on 2
-#: cores: default grid, 4505 points, 0.78 s on one thread vs 0.83 s on two; 45005
-#: points, 7.5 s vs 5.8 s)
+#: cores, wall, 2026-12-22: default grid, 4505 points, 0.56 s on one thread vs 0.71 s on
+#: two; 45005 points, 3.2-3.6 s vs 2.6-2.8 s)
 THREADED_POINTS = 20000
 
 Evaluator = Callable[..., tuple[np.ndarray, np.ndarray, np.ndarray]]
