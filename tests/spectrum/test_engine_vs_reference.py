@@ -51,6 +51,38 @@ def test_engine_matches_brute_force_reference(engine, f, zeta):
     assert engine.at(f, zeta) == pytest.approx(ref, rel=5e-3)
 
 
+def _two_harmonics(orders, step_range):
+    """Harmonic ``orders[0]`` with DLF 0.4, the others 0.1 at a quarter turn (700 N)."""
+    from footcheck.loads.walking import Harmonic, WalkingLoad
+
+    harmonics = tuple(
+        Harmonic(n, 0.4 if k == 0 else 0.1, 0.0 if k == 0 else math.pi / 2)
+        for k, n in enumerate(orders)
+    )
+    return WalkingLoad(weight=700.0, harmonics=harmonics, step_range=step_range)
+
+
+@pytest.mark.parametrize(
+    ("f", "zeta", "load"),
+    [
+        (9.296, 0.05, None),  # 350.000 N found against the reference's 350.873 N (-0.25 %)
+        (9.3, 0.05, None),
+        (8.22, 0.02, ((1, 2), (1.25, 2.3))),  # 280.000 against 283.852 N (-1.4 %)
+        (9.2, 0.05, ((1, 3), (1.5, 2.5))),  # 280.000 against 283.336 N (-1.2 %)
+        (9.58, 0.03, ((1,), (1.6, 2.2))),  # 280.000 against 281.409 N (-0.5 %)
+    ],
+)
+def test_a_crest_behind_the_start_value_is_found(f, zeta, load):
+    # f above every harmonic range: the response at t = 0 (the load's own value, 350 or
+    # 280 N) is the largest sample at every step frequency, and the crest above it near
+    # the top of the range was left unpolished (the values in the comments, before the
+    # fix). The reference's own error is < 1e-4 (module docstring)
+    walking = murray_table2() if load is None else _two_harmonics(*load)
+    ref, _ = reference_pseudo_force(f, zeta, load=walking, samples_per_cycle=30)
+    got = pseudo_force_spectrum([f], [zeta], load=walking).pseudo_force[0, 0]
+    assert got == pytest.approx(ref, rel=2e-4)
+
+
 def test_vectorised_closed_form_matches_sdof_closed_form():
     # modal_coefficients is the vectorised ClosedFormResponse: same a(t) to rounding
     load = murray_table2()
