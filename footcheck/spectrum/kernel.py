@@ -554,11 +554,10 @@ def _polished(best, period_at, n_max, u, tau, c, w, bcoef, lam, duration, peak, 
     """
     n, m = best.shape
     rows = np.arange(n)
-    phases = _top_local_maxima(best, n_polish + 1)
     # the lobes of neighbouring periods are nearly equal near a beat crest: polish the
     # best sample's period and its two neighbours at each of the best phases (one call)
     t0 = []
-    for i, jj in enumerate(phases[:n_polish]):
+    for i, jj in enumerate(_top_local_maxima(best, n_polish)):
         n_best = period_at(rows, jj)
         for dn in (-1.0, 0.0, 1.0):
             nj = np.clip(n_best + dn, 0.0, n_max[rows, jj])
@@ -569,11 +568,10 @@ def _polished(best, period_at, n_max, u, tau, c, w, bcoef, lam, duration, peak, 
                 # start polishes the best sample of the next phase instead, whose crest
                 # can be above the start's (f = 9.296 Hz, zeta = 5 %, f_s = 2.2 Hz:
                 # 350.87 N against the start's 350 N, which the search saw alone)
-                at_start = (jj == 0) & (n_best == 0.0)
-                if at_start.any():
-                    nxt = phases[n_polish]
-                    t_next = (period_at(rows, nxt) + u[nxt]) * tau
-                    t = np.where(at_start, t_next, t)
+                s = np.flatnonzero((jj == 0) & (n_best == 0.0))
+                if s.size:
+                    nxt = _top_local_maxima(best[s], n_polish + 1)[n_polish]
+                    t[s] = (period_at(s, nxt) + u[nxt]) * tau[s]
             t0.append(t)
     # and the window's end: a crest just before T can lie in a period whose sample at
     # the crest's phase is after T (the phase's last period is one earlier)
