@@ -423,6 +423,7 @@ def _transient_peak(
         TWO_PI * q / np.maximum(np.abs(phi), 1e-300) >= (q**2 + phi**2) / 4
     )
     slow_at = np.full(n, -1)  # position of an item among the slow ones
+    slow_periods = None  # (slow item, phase) -> period of its best sample, set below
     if slow.any():
         i = np.flatnonzero(slow)
         slow_at[i] = np.arange(i.size)
@@ -506,7 +507,7 @@ def _transient_peak(
         out = best_n[items, jj]
         k = slow_at[items]
         on = k >= 0
-        if on.any():
+        if slow_periods is not None and on.any():
             out[on] = slow_periods(k[on], jj[on])
         return out
 
