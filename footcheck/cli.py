@@ -958,7 +958,7 @@ def analyse(
         bridges, built, model_problems, locations = [], [], [], {}
         today = date.today()
         parallel = workers is not None or scheduler is not None
-        if not parallel:  # analysed in this process
+        if _in_this_process(workers, scheduler):
             _keep_heap_pages(HEAP_PAD)
         if parallel:  # the analyses on the execution layer, in file order
             spread, model_problems = _analyse_spread(
@@ -1612,6 +1612,20 @@ _MMAP_THRESHOLD = 32 << 20
 #: faults, 1.55-1.65 -> 1.37-1.39 s wall, peak memory 137 MB either way; the paper's
 #: bridges: no difference; measured 2026-12-22)
 HEAP_PAD = 64 << 20
+
+
+def _in_this_process(workers: int | None, scheduler: str | None) -> bool:
+    """Whether the analyses run in this process: no ``-j``/``--scheduler``, ``-j 1``, or
+    no Dask (the execution layer's serial backend). An invalid choice is False here; the
+    run's planning reports it."""
+    if workers is None and scheduler is None:
+        return True
+    from footcheck.execute import ExecutionError, plan
+
+    try:
+        return plan(workers, scheduler).backend == "serial"
+    except ExecutionError:
+        return False
 
 
 def _keep_heap_pages(pad: int) -> bool:

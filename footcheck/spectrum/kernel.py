@@ -571,7 +571,8 @@ def _polished(best, period_at, n_max, u, tau, c, w, bcoef, lam, duration, peak, 
                 # 350.87 N against the start's 350 N, which the search saw alone)
                 s = np.flatnonzero((jj == 0) & (n_best == 0.0))
                 if s.size:
-                    nxt = _top_local_maxima(best[s], n_polish + 1)[n_polish]
+                    # (with fewer phases than n_polish + 1 there is no next one: phase 0)
+                    nxt = _top_local_maxima(best[s], n_polish + 1)[min(n_polish, m - 1)]
                     t[s] = (period_at(s, nxt) + u[nxt]) * tau[s]
             t0.append(t)
     # and the window's end: a crest just before T can lie in a period whose sample at

@@ -54,16 +54,27 @@ def test_the_pad_cuts_page_faults_and_changes_no_value() -> None:
     assert faults_pad < 0.5 * faults_plain
 
 
-@pytest.mark.parametrize(("workers", "called"), [(None, True), ("1", False)])
+@pytest.mark.parametrize(("workers", "called"), [(None, True), ("1", True), ("2", False)])
 def test_analyse_keeps_heap_pages_when_it_analyses_in_process(monkeypatch, workers, called):
-    # in-process the FE walkers' temporaries benefit as the spectrum's do (12 x 40 m spans:
-    # 80,000 -> 25,000 page faults); with -j the analyses run in worker processes
+    # in-process (no -j, -j 1, or no Dask) the FE walkers' temporaries benefit as the
+    # spectrum's do (12 x 40 m spans: 80,000 -> 25,000 page faults); with -j 2 on Dask the
+    # analyses run in worker processes (the cluster is not started here: run_tasks is
+    # replaced by the serial loop)
     from pathlib import Path
 
     from typer.testing import CliRunner
 
+    from footcheck import execute
+
     calls = []
     monkeypatch.setattr(cli, "_keep_heap_pages", lambda pad: calls.append(pad) or True)
+    monkeypatch.setattr(execute, "dask_available", lambda: True)
+    real_run = execute.run_tasks
+
+    def serial(fn, payload, tasks, **kw):
+        return real_run(fn, payload, tasks, workers=1, on_progress=kw.get("on_progress"))
+
+    monkeypatch.setattr(execute, "run_tasks", serial)
     path = str(Path(__file__).resolve().parents[2] / "configs" / "paper" / "span-30m.yaml")
     args = ["analyse", path, "-f", "json", "--no-config"] + (["-j", workers] if workers else [])
     result = CliRunner().invoke(cli.app, args)

@@ -75,7 +75,7 @@ def test_validate_imports_no_numerics_and_no_renderer():
 def test_json_analysis_imports_only_the_json_renderer(tmp_path):
     # the renderer registry imports a format's module on use: a JSON report does not load
     # rich (text), the HTML/markdown document model or matplotlib (figures); a small bridge
-    # needs no scipy (dense modes by numpy, scipy.sparse only above 400 DOF, scipy.linalg
+    # needs no scipy (dense modes by numpy, scipy.sparse only above 500 DOF, scipy.linalg
     # only for the Newmark cross-check); numpy.ma (np.unique/np.median import it: ~10 ms,
     # footcheck.arrays instead) and concurrent.futures (the spectrum's threads, on use)
     out = str(tmp_path / "r.json")
