@@ -119,7 +119,8 @@ def test_mixed_endless_and_finite_windows_match_separate_calls():
     assert np.all(np.isfinite(got))
     np.testing.assert_allclose(got[1::2], want[1::2], rtol=1e-12)  # the finite ones
     # the endless ones: not below the steady-state peak (the transient decays to it),
-    # and what a long finite window gives (3000 s: the transient is gone, e^-1885)
+    # and what a long finite window gives (3000 s: the transient has decayed by
+    # exp(-zeta omega T), at most e^-339 here: f = 1.8 Hz, zeta omega = 0.113 /s)
     assert np.all(got[::2] >= want[::2] * (1 - 1e-12))
     long, _, _ = kernel.periodic_peak(omega, zeta, fs, np.full(f.size, 3000.0), orders, force)
     np.testing.assert_allclose(got[::2], long[::2], rtol=1e-12)
@@ -128,9 +129,9 @@ def test_mixed_endless_and_finite_windows_match_separate_calls():
 def test_a_phasor_that_does_not_turn_has_only_its_ends_as_candidates():
     # q = phi = 0 (no decay, no turn) in an endless window: every period has the value
     # |p + Re b|, so that is the maximum (the crest identity does not hold at phi = 0)
-    el, row, b, p, n_max, z = _slow_items(0, n=40)
-    row = {k: np.zeros_like(v) if k in ("q", "phi") else v for k, v in row.items()}
-    row = kernel._slow_rows(row["q"], row["phi"], np.full(row["q"].shape, 2.0 + 0j))
+    el = _slow_items(0, n=40)[0]
+    zero = np.zeros(el["p"].shape[0])
+    row = kernel._slow_rows(zero, zero, np.full(zero.shape, 2.0 + 0j))
     el["n_max"] = np.full(el["n_max"].shape, np.inf)
     el["zr"], el["zi"] = np.full(el["p"].shape, np.nan), np.full(el["p"].shape, np.nan)
     values, _ = kernel._slow_candidates(el, {k: v[:, None] for k, v in row.items()})
