@@ -266,27 +266,28 @@ def section_spans(repeat: int) -> None:
     )
 
 
-#: The default spectrum's engine, best of N in-process, after the heap setting that
-#: `footcheck spectrum` makes (cli._keep_heap_pages); prints best wall and CPU seconds.
+#: The default spectrum's engine, best of N in-process (:func:`best_in_process`), after the
+#: heap setting that `footcheck spectrum` makes (cli._keep_heap_pages); prints best wall
+#: and CPU seconds.
 ENGINE_AS_COMMAND = """
-import sys, time
+import sys
+sys.path.insert(0, sys.argv[2])
+from bench_check import best_in_process
 from footcheck import cli
 from footcheck.spectrum import pseudo_force_spectrum
 cli._keep_heap_pages(cli.HEAP_PAD)
 pseudo_force_spectrum()
-runs = []
-for _ in range(int(sys.argv[1])):
-    t0, c0 = time.perf_counter(), time.process_time()
-    pseudo_force_spectrum()
-    runs.append((time.perf_counter() - t0, time.process_time() - c0))
-print(min(r[0] for r in runs), min(r[1] for r in runs))
+wall, cpu, _ = best_in_process(pseudo_force_spectrum, int(sys.argv[1]))
+print(wall, cpu)
 """
 
 
 def engine_as_command(repeat: int) -> tuple[float, float]:
     """(best wall s, best CPU s) of the default spectrum engine under the command's heap setting."""
     out = subprocess.run(
-        [sys.executable, "-c", ENGINE_AS_COMMAND, str(repeat)], capture_output=True, text=True
+        [sys.executable, "-c", ENGINE_AS_COMMAND, str(repeat), str(Path(__file__).parent)],
+        capture_output=True,
+        text=True,
     )
     if out.returncode:
         raise RuntimeError(f"engine under the command's heap setting failed: {out.stderr}")
